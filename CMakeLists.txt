@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(Tumble VERSION 0.1.0 DESCRIPTION "A 2D game physics engine and game kit" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TUMBLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TUMBLE_BUILD_TESTS "Build the tests" ON)
+option(TUMBLE_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(cmake/TumbleWarnings.cmake)
+
+if(TUMBLE_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(classic)
+foreach(dir kit games tools)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+        add_subdirectory(${dir})
+    endif()
+endforeach()
+
+if(TUMBLE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+endif()
+
+if(TUMBLE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+include(cmake/TumbleInstall.cmake)

@@ -1,0 +1,61 @@
+// Tuning constants (the book's Section 5.3: the engine is tuned for moving objects of 0.1-10 m).
+// The values are Box2D 2.x's, which the book's programs were written against.
+#pragma once
+
+#include <cstdint>
+
+#include "tumble/math.h"
+
+namespace tumble {
+
+// ---- Collision ----
+
+/// The most points in a contact manifold (two for a face against a face).
+inline constexpr int maxManifoldPoints = 2;
+/// The most vertices of a convex polygon.
+inline constexpr int maxPolygonVertices = 8;
+/// Fat AABBs in the dynamic tree are this much larger than the shape on each side (m), so that a small
+/// motion does not move the proxy.
+inline constexpr float aabbExtension = 0.1f;
+/// A moving proxy's fat AABB is stretched along its displacement by this multiple, predicting motion.
+inline constexpr float aabbMultiplier = 4.0f;
+/// The collision and constraint tolerance (m): contacts may overlap this much, so that they persist.
+inline constexpr float linearSlop = 0.005f;
+/// The angular tolerance (rad).
+inline constexpr float angularSlop = 2.0f / 180.0f * pi;
+/// The skin around polygons (m): contacts are created before shapes actually touch.
+inline constexpr float polygonRadius = 2.0f * linearSlop;
+/// The most sub-steps in continuous collision for one body per step.
+inline constexpr int maxSubSteps = 8;
+
+// ---- Dynamics ----
+
+/// The most contacts handled in one time-of-impact event.
+inline constexpr int maxTOIContacts = 32;
+/// Relative approach speed (m/s) below which collisions are inelastic (restitution is ignored).
+inline constexpr float velocityThreshold = 1.0f;
+/// The largest position correction per step (m), so that deep overlaps resolve without overshooting.
+inline constexpr float maxLinearCorrection = 0.2f;
+/// The largest angular correction per step (rad).
+inline constexpr float maxAngularCorrection = 8.0f / 180.0f * pi;
+/// The largest translation of a body in one step (m); caps velocity for numerical safety.
+inline constexpr float maxTranslation = 2.0f;
+inline constexpr float maxTranslationSquared = maxTranslation * maxTranslation;
+/// The largest rotation of a body in one step (rad).
+inline constexpr float maxRotation = 0.5f * pi;
+inline constexpr float maxRotationSquared = maxRotation * maxRotation;
+/// How fast overlap is resolved in the position phase: the fraction removed per iteration (Baumgarte).
+inline constexpr float baumgarte = 0.2f;
+/// The same fraction for the time-of-impact sub-step solver.
+inline constexpr float toiBaumgarte = 0.75f;
+
+// ---- Sleep ----
+
+/// How long a body must rest before it sleeps (s).
+inline constexpr float timeToSleep = 0.5f;
+/// A body moving slower than this (m/s) counts as resting.
+inline constexpr float linearSleepTolerance = 0.01f;
+/// A body turning slower than this (rad/s) counts as resting.
+inline constexpr float angularSleepTolerance = 2.0f / 180.0f * pi;
+
+} // namespace tumble

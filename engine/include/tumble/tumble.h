@@ -1,0 +1,8 @@
+// Tumble: one header that brings in the whole engine. Per-module headers can be included instead.
+#pragma once
+
+// Common
+#include "tumble/error.h"
+#include "tumble/math.h"
+#include "tumble/settings.h"
+#include "tumble/sweep.h"
