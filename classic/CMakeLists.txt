@@ -3,6 +3,9 @@
 file(GLOB_RECURSE TUMBLE_CLASSIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE TUMBLE_CLASSIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tumble/*.h)
 
+if(NOT TUMBLE_CLASSIC_SOURCES)
+    return()
+endif()
 add_library(tumble_classic ${TUMBLE_CLASSIC_SOURCES} ${TUMBLE_CLASSIC_HEADERS})
 add_library(Tumble::classic ALIAS tumble_classic)
 set_target_properties(tumble_classic PROPERTIES OUTPUT_NAME tumble_classic EXPORT_NAME classic)

@@ -2,7 +2,9 @@
 #pragma once
 
 // Common
+#include "tumble/aabb.h"
 #include "tumble/error.h"
+#include "tumble/growable_stack.h"
 #include "tumble/math.h"
 #include "tumble/settings.h"
 #include "tumble/sweep.h"
