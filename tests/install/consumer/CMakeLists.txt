@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(TumbleConsumer LANGUAGES CXX)
+find_package(Tumble 0.1 REQUIRED)
+add_executable(tumble_consumer main.cpp)
+target_link_libraries(tumble_consumer PRIVATE Tumble::engine)
