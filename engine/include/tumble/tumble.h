@@ -8,3 +8,13 @@
 #include "tumble/math.h"
 #include "tumble/settings.h"
 #include "tumble/sweep.h"
+
+// Collision
+#include "tumble/chain_shape.h"
+#include "tumble/circle_shape.h"
+#include "tumble/collision.h"
+#include "tumble/distance.h"
+#include "tumble/edge_shape.h"
+#include "tumble/polygon_shape.h"
+#include "tumble/shape.h"
+#include "tumble/time_of_impact.h"
