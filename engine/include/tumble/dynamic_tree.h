@@ -60,17 +60,23 @@ class DynamicTree {
     bool MoveProxy(int32_t proxyId, const AABB& aabb, const Vec2& displacement);
 
     /// The user data given to CreateProxy; nullptr (reported) for an invalid id.
-    void* GetUserData(int32_t proxyId) const;
+    void* GetUserData(int32_t proxyId) const {
+        return CheckProxy("DynamicTree::GetUserData", proxyId) ? m_userData[proxyId] : nullptr;
+    }
 
     /// True when the proxy was created or re-inserted since the last ClearMoved (false for an invalid id).
-    bool WasMoved(int32_t proxyId) const;
+    bool WasMoved(int32_t proxyId) const {
+        return CheckProxy("DynamicTree::WasMoved", proxyId) && m_nodes[proxyId].moved != 0;
+    }
     /// Clears the moved mark (the broad-phase does this once it has found the proxy's new pairs).
     void ClearMoved(int32_t proxyId);
     /// Sets the moved mark without re-inserting (for BroadPhase::TouchProxy).
     void SetMoved(int32_t proxyId);
 
     /// The proxy's fat AABB (m). For an invalid id, reports and returns an empty box at the origin.
-    const AABB& GetFatAABB(int32_t proxyId) const;
+    const AABB& GetFatAABB(int32_t proxyId) const {
+        return CheckProxy("DynamicTree::GetFatAABB", proxyId) ? m_nodes[proxyId].aabb : EmptyAABB();
+    }
 
     /// Calls bool T::QueryCallback(int32_t proxyId) for every proxy whose fat AABB overlaps aabb (touching
     /// counts); the callback returns false to stop the query. Non-recursive: an in-place stack, no heap at
@@ -95,8 +101,8 @@ class DynamicTree {
     int32_t GetHeight() const;
     /// The largest difference of two sibling subtrees' heights anywhere in the tree.
     int32_t GetMaxBalance() const;
-    /// The quality measure of Section 8.4.2: the sum of the perimeters of all internal nodes (the root
-    /// included) over the perimeter of the root; 0 for an empty tree.
+    /// The quality measure of Section 8.4.2: the sum of the perimeters of all nodes over the perimeter of
+    /// the root (as Box2D 2.4 measures it, so the figures compare); 0 for an empty tree.
     float GetAreaRatio() const;
 
     /// Rebuilds the tree bottom-up (agglomerative clustering of the leaves by perimeter cost), keeping
@@ -128,11 +134,19 @@ class DynamicTree {
     void FreeNode(int32_t nodeId);
     void InsertLeaf(int32_t leaf);
     void RemoveLeaf(int32_t leaf);
-    /// Refits and rebalances from index up to the root (Figures 8.18-8.21).
-    void Refit(int32_t index);
+    /// Refits and rebalances from index up towards the root (Figures 8.18-8.21); fresh when index was
+    /// just created (it has no old box to compare with).
+    void Refit(int32_t index, bool fresh);
     /// Rotates at node a when its children's heights differ by 2 or more; returns the subtree's new root.
     int32_t Balance(int32_t a);
-    bool CheckProxy(const char* call, int32_t proxyId) const;
+    /// True for a live proxy id; otherwise reports the bad id for call and returns false.
+    bool CheckProxy(const char* call, int32_t proxyId) const {
+        if (IsProxy(proxyId)) return true;
+        ReportBadProxy(call, proxyId);
+        return false;
+    }
+    void ReportBadProxy(const char* call, int32_t proxyId) const;
+    static const AABB& EmptyAABB();
 
     /// Overlap of two boxes, touching included, without branches.
     static bool Overlaps(const AABB& a, const AABB& b) {
