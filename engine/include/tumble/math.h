@@ -69,7 +69,7 @@ struct Vec2 {
     /// is left as it is and 0 is returned, so a zero vector never becomes NaN.
     float Normalize() {
         const float length = Length();
-        if (!(length >= 1.1920929e-7f)) return 0.0f;
+        if (!(length >= 1.1920929e-7f)) return 0.0f; // FLT_EPSILON
         const float inv = 1.0f / length;
         x *= inv;
         y *= inv;
@@ -386,7 +386,7 @@ constexpr void Swap(T& a, T& b) {
     b = tmp;
 }
 
-/// The smallest power of two >= x (x > 0); 1 for x == 0. Used to grow pools.
+/// The smallest power of two >= x; 1 for x == 0 and 0 (no such uint32) for x > 2^31. Used to grow pools.
 constexpr std::uint32_t NextPowerOfTwo(std::uint32_t x) {
     if (x == 0) return 1;
     x -= 1;
@@ -397,6 +397,7 @@ constexpr std::uint32_t NextPowerOfTwo(std::uint32_t x) {
     x |= x >> 16;
     return x + 1;
 }
+/// True when x is 1, 2, 4, ..., 2^31; false for 0.
 constexpr bool IsPowerOfTwo(std::uint32_t x) {
     return x > 0 && (x & (x - 1)) == 0;
 }

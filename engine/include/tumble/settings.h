@@ -11,9 +11,9 @@ namespace tumble {
 // ---- Collision ----
 
 /// The most points in a contact manifold (two for a face against a face).
-inline constexpr int maxManifoldPoints = 2;
+inline constexpr int32_t maxManifoldPoints = 2;
 /// The most vertices of a convex polygon.
-inline constexpr int maxPolygonVertices = 8;
+inline constexpr int32_t maxPolygonVertices = 8;
 /// Fat AABBs in the dynamic tree are this much larger than the shape on each side (m), so that a small
 /// motion does not move the proxy.
 inline constexpr float aabbExtension = 0.1f;
@@ -26,12 +26,12 @@ inline constexpr float angularSlop = 2.0f / 180.0f * pi;
 /// The skin around polygons (m): contacts are created before shapes actually touch.
 inline constexpr float polygonRadius = 2.0f * linearSlop;
 /// The most sub-steps in continuous collision for one body per step.
-inline constexpr int maxSubSteps = 8;
+inline constexpr int32_t maxSubSteps = 8;
 
 // ---- Dynamics ----
 
 /// The most contacts handled in one time-of-impact event.
-inline constexpr int maxTOIContacts = 32;
+inline constexpr int32_t maxTOIContacts = 32;
 /// Relative approach speed (m/s) below which collisions are inelastic (restitution is ignored).
 inline constexpr float velocityThreshold = 1.0f;
 /// The largest position correction per step (m), so that deep overlaps resolve without overshooting.

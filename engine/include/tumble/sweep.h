@@ -35,7 +35,8 @@ struct Sweep {
         alpha0 = alpha;
     }
 
-    /// Wraps a0 into [-pi, pi) and shifts a by the same whole turns, so angles stay small.
+    /// Wraps a0 into [0, 2 pi) and shifts a by the same whole turns, so that angles stay small and keep
+    /// their float precision over a long run.
     void Normalize() {
         constexpr float twoPi = 2.0f * pi;
         const float d = twoPi * std::floor(a0 / twoPi);
