@@ -1,0 +1,169 @@
+// Polygon-polygon manifold (Section 8.1): the separating axis test over both polygons' face normals,
+// including the skin; then the face of least penetration is the reference face, the most anti-parallel face
+// of the other polygon is the incident edge, and the incident edge is clipped to the reference face's side
+// planes, keeping at most 2 points. Contact IDs name the reference face and incident vertices so that the
+// points keep their identity while the polygons slide.
+#include "tumble/collision.h"
+#include "tumble/polygon_shape.h"
+
+namespace tumble {
+
+namespace {
+
+// The largest separation of poly2 from the face planes of poly1, and which face gives it.
+float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Transform& xf1, const PolygonShape* poly2,
+                        const Transform& xf2) {
+    const int32_t count1 = poly1->m_count;
+    const int32_t count2 = poly2->m_count;
+    const Vec2* n1s = poly1->m_normals;
+    const Vec2* v1s = poly1->m_vertices;
+    const Vec2* v2s = poly2->m_vertices;
+    // Work in poly2's frame so its vertices need no transform.
+    const Transform xf = MulT(xf2, xf1);
+
+    int32_t bestIndex = 0;
+    float maxSeparation = -3.4028235e38f;
+    for (int32_t i = 0; i < count1; ++i) {
+        const Vec2 n = Mul(xf.q, n1s[i]);
+        const Vec2 v1 = Mul(xf, v1s[i]);
+        float si = 3.4028235e38f;
+        for (int32_t j = 0; j < count2; ++j) {
+            const float sij = Dot(n, v2s[j] - v1);
+            if (sij < si) si = sij;
+        }
+        if (si > maxSeparation) {
+            maxSeparation = si;
+            bestIndex = i;
+        }
+    }
+    *edgeIndex = bestIndex;
+    return maxSeparation;
+}
+
+// The edge of poly2 most anti-parallel to reference face edge1 of poly1, in world coordinates.
+void FindIncidentEdge(ClipVertex c[2], const PolygonShape* poly1, const Transform& xf1, int32_t edge1,
+                      const PolygonShape* poly2, const Transform& xf2) {
+    const int32_t count2 = poly2->m_count;
+    const Vec2 normal1 = MulT(xf2.q, Mul(xf1.q, poly1->m_normals[edge1]));
+
+    int32_t index = 0;
+    float minDot = 3.4028235e38f;
+    for (int32_t i = 0; i < count2; ++i) {
+        const float dot = Dot(normal1, poly2->m_normals[i]);
+        if (dot < minDot) {
+            minDot = dot;
+            index = i;
+        }
+    }
+    const int32_t i1 = index;
+    const int32_t i2 = i1 + 1 < count2 ? i1 + 1 : 0;
+
+    c[0].v = Mul(xf2, poly2->m_vertices[i1]);
+    c[0].id.cf.indexA = static_cast<uint8_t>(edge1);
+    c[0].id.cf.indexB = static_cast<uint8_t>(i1);
+    c[0].id.cf.typeA = ContactFeature::e_face;
+    c[0].id.cf.typeB = ContactFeature::e_vertex;
+
+    c[1].v = Mul(xf2, poly2->m_vertices[i2]);
+    c[1].id.cf.indexA = static_cast<uint8_t>(edge1);
+    c[1].id.cf.indexB = static_cast<uint8_t>(i2);
+    c[1].id.cf.typeA = ContactFeature::e_face;
+    c[1].id.cf.typeB = ContactFeature::e_vertex;
+}
+
+} // namespace
+
+void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
+                     const Transform& xfB) {
+    manifold->pointCount = 0;
+    const float totalRadius = polyA->m_radius + polyB->m_radius;
+
+    int32_t edgeA = 0;
+    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB);
+    if (separationA > totalRadius) return;
+
+    int32_t edgeB = 0;
+    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA);
+    if (separationB > totalRadius) return;
+
+    // Prefer A's face unless B's is clearly better, so the reference face does not flicker between two
+    // nearly equal choices (which would change the IDs and defeat warm starting).
+    const PolygonShape* poly1;
+    const PolygonShape* poly2;
+    Transform xf1, xf2;
+    int32_t edge1;
+    bool flip;
+    constexpr float tolerance = 0.1f * linearSlop;
+    if (separationB > separationA + tolerance) {
+        poly1 = polyB;
+        poly2 = polyA;
+        xf1 = xfB;
+        xf2 = xfA;
+        edge1 = edgeB;
+        manifold->type = Manifold::e_faceB;
+        flip = true;
+    } else {
+        poly1 = polyA;
+        poly2 = polyB;
+        xf1 = xfA;
+        xf2 = xfB;
+        edge1 = edgeA;
+        manifold->type = Manifold::e_faceA;
+        flip = false;
+    }
+
+    ClipVertex incidentEdge[2];
+    FindIncidentEdge(incidentEdge, poly1, xf1, edge1, poly2, xf2);
+
+    const int32_t count1 = poly1->m_count;
+    const int32_t iv1 = edge1;
+    const int32_t iv2 = edge1 + 1 < count1 ? edge1 + 1 : 0;
+    Vec2 v11 = poly1->m_vertices[iv1];
+    Vec2 v12 = poly1->m_vertices[iv2];
+
+    Vec2 localTangent = v12 - v11;
+    localTangent.Normalize();
+    const Vec2 localNormal = Cross(localTangent, 1.0f);
+    const Vec2 planePoint = 0.5f * (v11 + v12);
+
+    const Vec2 tangent = Mul(xf1.q, localTangent);
+    const Vec2 normal = Cross(tangent, 1.0f);
+    v11 = Mul(xf1, v11);
+    v12 = Mul(xf1, v12);
+
+    // The reference face's plane and its two side planes (widened by the skins).
+    const float frontOffset = Dot(normal, v11);
+    const float sideOffset1 = -Dot(tangent, v11) + totalRadius;
+    const float sideOffset2 = Dot(tangent, v12) + totalRadius;
+
+    ClipVertex clipPoints1[2];
+    ClipVertex clipPoints2[2];
+    if (ClipSegmentToLine(clipPoints1, incidentEdge, -tangent, sideOffset1, iv1) < 2) return;
+    if (ClipSegmentToLine(clipPoints2, clipPoints1, tangent, sideOffset2, iv2) < 2) return;
+
+    manifold->localNormal = localNormal;
+    manifold->localPoint = planePoint;
+
+    int32_t pointCount = 0;
+    for (int32_t i = 0; i < maxManifoldPoints; ++i) {
+        const float separation = Dot(normal, clipPoints2[i].v) - frontOffset;
+        if (separation > totalRadius) continue;
+        ManifoldPoint& cp = manifold->points[pointCount];
+        cp.localPoint = MulT(xf2, clipPoints2[i].v);
+        cp.normalImpulse = 0.0f;
+        cp.tangentImpulse = 0.0f;
+        cp.id = clipPoints2[i].id;
+        if (flip) {
+            // IDs are always stored as (A feature, B feature).
+            const ContactFeature cf = cp.id.cf;
+            cp.id.cf.indexA = cf.indexB;
+            cp.id.cf.indexB = cf.indexA;
+            cp.id.cf.typeA = cf.typeB;
+            cp.id.cf.typeB = cf.typeA;
+        }
+        ++pointCount;
+    }
+    manifold->pointCount = pointCount;
+}
+
+} // namespace tumble
