@@ -94,7 +94,7 @@ class BroadPhase {
 
     DynamicTree m_tree;
     int32_t m_proxyCount = 0;
-    std::vector<int32_t> m_moveBuffer; ///< proxies to query with; nullNode where one was destroyed
+    std::vector<int32_t> m_moveBuffer; ///< proxies to query with, each once
     std::vector<Pair> m_pairBuffer;    ///< pairs found by the last FindNewPairs
 };
 

@@ -66,9 +66,13 @@ void BroadPhase::BufferMove(int32_t proxyId) {
 }
 
 void BroadPhase::UnBufferMove(int32_t proxyId) {
-    // Leave a hole rather than shifting: the buffer is short and FindNewPairs skips holes.
-    for (int32_t& id : m_moveBuffer) {
-        if (id == proxyId) id = nullNode;
+    // Order in the buffer does not matter: swap the last entry into the hole.
+    for (std::size_t i = 0; i < m_moveBuffer.size(); ++i) {
+        if (m_moveBuffer[i] == proxyId) {
+            m_moveBuffer[i] = m_moveBuffer.back();
+            m_moveBuffer.pop_back();
+            return;
+        }
     }
 }
 
