@@ -18,16 +18,23 @@ inline bool IsValid(float x) {
 }
 
 /// The fast inverse square root of the book's Exercise 6.2: one Newton step from the 0x5f3759df guess.
-/// Accurate to about 0.2 %; returns 0 for x <= 0 or a non-finite x instead of garbage.
+/// Relative error at most 0.1753 % for normal floats, always an underestimate (docs/inv-sqrt.md); returns 0
+/// for x <= 0 and for a non-finite x instead of garbage.
 inline float InvSqrt(float x) {
-    if (!(x > 0.0f) || !IsValid(x)) return 0.0f;
-    const float half = 0.5f * x;
     std::uint32_t bits;
     std::memcpy(&bits, &x, sizeof bits);
+    // x is in (0, inf) exactly when its bits are in [1, 0x7f7fffff] as an unsigned number: one compare rejects
+    // zero, negatives, infinity and NaN. Applied as a mask rather than a branch so that loops vectorise.
+    const std::uint32_t keep = bits - 1u < 0x7f7fffffu ? 0xffffffffu : 0u;
+    const float half = 0.5f * x;
     bits = 0x5f3759dfu - (bits >> 1);
     float y;
     std::memcpy(&y, &bits, sizeof y);
-    return y * (1.5f - half * y * y);
+    y = y * (1.5f - half * y * y);
+    std::memcpy(&bits, &y, sizeof bits);
+    bits &= keep;
+    std::memcpy(&y, &bits, sizeof y);
+    return y;
 }
 
 /// A 2D column vector.
