@@ -64,10 +64,11 @@ VerletHit VerletBounce(Vec2& position, Vec2& oldPosition, Wall wall, float wallC
     const float c = position(axis);
     if (low ? !(c < limit) : !(c > limit)) return {};
 
-    // Clamp first, then read the motion: a particle resting on the wall then keeps zero velocity.
+    // The speed into the wall is the motion of the step that crossed it. Then clamp first and read the motion
+    // from the clamped centre: a particle resting on the wall keeps zero velocity instead of jittering.
+    const float speed = std::fabs(c - oldPosition(axis));
     position(axis) = limit;
     Vec2 delta = position - oldPosition;
-    const float speed = std::fabs(delta(axis));
     delta(1 - axis) = -delta(1 - axis);           // flip the component along the wall...
     oldPosition = position + restitution * delta; // ...so pos - old has its normal component reversed
     return {true, speed};

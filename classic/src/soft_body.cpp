@@ -203,11 +203,12 @@ float Body::MaxSpeed() const {
     return speed;
 }
 
-float Body::MaxRestError() const {
+float Body::MaxRestError(bool includeSoft) const {
     float worst = 0.0f;
     for (const Spring& s : springs_)
-        worst = Max(worst, std::fabs(Distance(particles_[Index(s.a)].position, particles_[Index(s.b)].position) -
-                                     s.restLength));
+        if (includeSoft || !s.soft)
+            worst = Max(worst, std::fabs(Distance(particles_[Index(s.a)].position, particles_[Index(s.b)].position) -
+                                         s.restLength));
     return worst;
 }
 
@@ -292,7 +293,10 @@ void BuildRagdoll(Body& body, Vec2 centre, float bone, float soft, const ToySett
         body.AddParticle(point, settings.mass, settings.radius);
 
     auto stick = [&](int a, int b, bool drawn = true) { body.AddSpring(a, b, bone, drawn); };
-    auto spring = [&](int a, int b) { body.AddSpring(a, b, soft, false); };
+    auto spring = [&](int a, int b) {
+        const int i = body.AddSpring(a, b, soft, false);
+        if (i >= 0) body.Springs()[static_cast<std::size_t>(i)].soft = true;
+    };
     // 11 bones.
     stick(ragdollHead, ragdollSternum); // neck
     for (int k = 0; k < 2; ++k) {

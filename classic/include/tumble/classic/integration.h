@@ -44,7 +44,7 @@ enum class Wall { Floor, Ceiling, Left, Right };
 /// What a Verlet bounce did.
 struct VerletHit {
     bool hit = false;   ///< the particle was past the wall and has been put back on it
-    float speed = 0.0f; ///< its speed into the wall before the bounce (distance per step), >= 0
+    float speed = 0.0f; ///< its speed into the wall in the step that crossed it (distance per step), >= 0
 };
 
 /// The Verlet bounce (Section 2.3.3): a particle of the given radius whose centre has gone past the wall

@@ -57,6 +57,7 @@ struct Spring {
     float minLength = 0.0f;   ///< never compressed below this, pixels; 0 = no limit (Exercise 4.3)
     SpringMode mode = SpringMode::Both;
     bool drawn = true; ///< false for Woodie's 12 soft springs and his hip bracer
+    bool soft = false; ///< one of Woodie's 12 shape-keeping springs, which are meant to give (not drawn)
 
     /// True when this is drawn as a wooden stick rather than a coiled spring.
     bool IsStick() const { return restitution > 0.49f; }
@@ -152,8 +153,9 @@ class Body {
     float Top() const;
     /// The largest particle speed |pos - old|, pixels per tick.
     float MaxSpeed() const;
-    /// The largest | |pos[b] - pos[a]| - rest | over the springs, pixels.
-    float MaxRestError() const;
+    /// The largest | |pos[b] - pos[a]| - rest | over the springs, pixels; includeSoft = false leaves out
+    /// Woodie's soft springs (which give by design) and measures only his bones and bracers.
+    float MaxRestError(bool includeSoft = true) const;
 
     /// Spring drawing: the midpoint of its ends, pixels.
     Vec2 SpringCentre(int spring) const;
