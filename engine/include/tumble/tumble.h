@@ -18,3 +18,14 @@
 #include "tumble/polygon_shape.h"
 #include "tumble/shape.h"
 #include "tumble/time_of_impact.h"
+
+// Dynamics
+#include "tumble/body.h"
+#include "tumble/contact.h"
+#include "tumble/contact_manager.h"
+#include "tumble/fixed_step_driver.h"
+#include "tumble/fixture.h"
+#include "tumble/joint.h"
+#include "tumble/time_step.h"
+#include "tumble/world.h"
+#include "tumble/world_callbacks.h"

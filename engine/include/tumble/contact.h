@@ -1,0 +1,136 @@
+// Contacts (the book's Sections 6.3 and 8.1-8.2): one per pair of fixture children whose fat AABBs overlap,
+// created and destroyed by the broad-phase, with the manifold the narrow phase computes each step.
+#pragma once
+
+#include <cstdint>
+
+#include "tumble/collision.h"
+#include "tumble/math.h"
+
+namespace tumble {
+
+class Body;
+class Contact;
+class ContactListener;
+class Fixture;
+class BlockAllocator;
+
+/// Friction mixing: the geometric mean, so that a frictionless fixture makes any contact frictionless.
+inline float MixFriction(float friction1, float friction2) {
+    return std::sqrt(friction1 * friction2);
+}
+/// Restitution mixing: the larger one, so that a bouncy ball bounces on anything.
+inline float MixRestitution(float restitution1, float restitution2) {
+    return restitution1 > restitution2 ? restitution1 : restitution2;
+}
+
+/// A link in a body's contact list: one contact and the body on its other side.
+struct ContactEdge {
+    Body* other = nullptr;
+    Contact* contact = nullptr;
+    ContactEdge* prev = nullptr;
+    ContactEdge* next = nullptr;
+};
+
+/// A potential or actual contact between two fixture children. The world owns contacts: a program only reads
+/// them (and may disable them for one step in PreSolve).
+class Contact {
+  public:
+    /// The manifold in local coordinates (Table 8.1).
+    Manifold* GetManifold() { return &m_manifold; }
+    const Manifold* GetManifold() const { return &m_manifold; }
+    /// The manifold in world coordinates: normal from A to B, points and separations.
+    void GetWorldManifold(WorldManifold* worldManifold) const;
+
+    /// True when the shapes touch (the manifold has points, or a sensor overlaps).
+    bool IsTouching() const { return (m_flags & e_touchingFlag) != 0; }
+    /// Disables the contact for the current step only (call it in PreSolve); re-enabled at the next update.
+    void SetEnabled(bool flag) {
+        if (flag)
+            m_flags |= e_enabledFlag;
+        else
+            m_flags &= ~e_enabledFlag;
+    }
+    bool IsEnabled() const { return (m_flags & e_enabledFlag) != 0; }
+
+    /// The next contact in the world's list, or nullptr.
+    Contact* GetNext() { return m_next; }
+    const Contact* GetNext() const { return m_next; }
+
+    Fixture* GetFixtureA() { return m_fixtureA; }
+    const Fixture* GetFixtureA() const { return m_fixtureA; }
+    int32_t GetChildIndexA() const { return m_indexA; }
+    Fixture* GetFixtureB() { return m_fixtureB; }
+    const Fixture* GetFixtureB() const { return m_fixtureB; }
+    int32_t GetChildIndexB() const { return m_indexB; }
+
+    /// Overrides the mixed friction (persists until ResetFriction or the contact is re-created).
+    void SetFriction(float friction) { m_friction = friction; }
+    float GetFriction() const { return m_friction; }
+    void ResetFriction();
+    /// Overrides the mixed restitution.
+    void SetRestitution(float restitution) { m_restitution = restitution; }
+    float GetRestitution() const { return m_restitution; }
+    void ResetRestitution();
+    /// A surface speed along the tangent (m/s), for conveyor belts.
+    void SetTangentSpeed(float speed) { m_tangentSpeed = speed; }
+    float GetTangentSpeed() const { return m_tangentSpeed; }
+
+    /// Computes the manifold for the current transforms of both bodies (the shape-pair function).
+    void Evaluate(Manifold* manifold, const Transform& xfA, const Transform& xfB) const {
+        m_evaluate(manifold, this, xfA, xfB);
+    }
+
+  private:
+    friend class World;
+    friend class ContactManager;
+    friend class Body;
+    friend class Fixture;
+    friend struct WorldSolver;
+    friend class ContactSolver;
+
+    /// The narrow-phase function of one shape pair (a table entry, so no virtual call per contact).
+    using EvaluateFunction = void (*)(Manifold* manifold, const Contact* contact, const Transform& xfA,
+                                      const Transform& xfB);
+
+    enum Flags : uint32_t {
+        e_islandFlag = 0x0001,   // already in an island this step
+        e_touchingFlag = 0x0002, // the manifold has points
+        e_enabledFlag = 0x0004,  // PreSolve did not disable it
+        e_filterFlag = 0x0008,   // re-run the contact filter (SetFilterData)
+        e_bulletHitFlag = 0x0010,
+        e_toiFlag = 0x0020, // m_toi is valid for this step
+    };
+
+    /// Creates the contact for a pair, swapping the fixtures into the order the shape-pair table wants; nullptr
+    /// for pairs that never collide (edge against edge or chain).
+    static Contact* Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, int32_t indexB,
+                           BlockAllocator* allocator);
+    static void Destroy(Contact* contact, BlockAllocator* allocator);
+
+    Contact() = default;
+    ~Contact() = default;
+
+    /// Updates the manifold and the touching flag, matching the impulses of persisting points (warm starting)
+    /// and telling the listener of Begin/End/PreSolve.
+    void Update(ContactListener* listener);
+
+    uint32_t m_flags = 0;
+    Contact* m_prev = nullptr;
+    Contact* m_next = nullptr;
+    ContactEdge m_nodeA;
+    ContactEdge m_nodeB;
+    Fixture* m_fixtureA = nullptr;
+    Fixture* m_fixtureB = nullptr;
+    int32_t m_indexA = 0;
+    int32_t m_indexB = 0;
+    EvaluateFunction m_evaluate = nullptr;
+    Manifold m_manifold{};
+    int32_t m_toiCount = 0;
+    float m_toi = 1.0f;
+    float m_friction = 0.0f;
+    float m_restitution = 0.0f;
+    float m_tangentSpeed = 0.0f;
+};
+
+} // namespace tumble

@@ -1,0 +1,38 @@
+// The contact manager: owns the broad-phase and the contact list; creates contacts for new broad-phase pairs
+// (Section 6.3.2), updates them every step (narrow phase) and destroys them when their fat AABBs part.
+#pragma once
+
+#include <cstdint>
+
+#include "tumble/broad_phase.h"
+
+namespace tumble {
+
+class BlockAllocator;
+class Contact;
+class ContactFilter;
+class ContactListener;
+
+class ContactManager {
+  public:
+    ContactManager();
+
+    /// The broad-phase pair callback (BroadPhase::UpdatePairs): creates a contact when the filter allows.
+    void AddPair(void* proxyUserDataA, void* proxyUserDataB);
+    /// Reports the new pairs of the proxies that moved.
+    void FindNewContacts();
+    /// Destroys a contact, telling the listener EndContact when it was touching.
+    void Destroy(Contact* contact);
+    /// The narrow phase: re-filters flagged contacts, drops those whose fat AABBs stopped overlapping, and
+    /// updates the manifolds of those with an awake body.
+    void Collide();
+
+    BroadPhase m_broadPhase;
+    Contact* m_contactList = nullptr;
+    int32_t m_contactCount = 0;
+    ContactFilter* m_contactFilter;
+    ContactListener* m_contactListener = nullptr;
+    BlockAllocator* m_allocator = nullptr;
+};
+
+} // namespace tumble

@@ -1,0 +1,127 @@
+// The joint base class (the book's Section 6.6). The joint types (distance, revolute, prismatic, ...) derive
+// from Joint and implement its solver hooks; the world, the island builder and the solver handle every joint
+// through this interface, on the same contiguous SolverBody array as the contacts.
+#pragma once
+
+#include <cstdint>
+
+#include "tumble/math.h"
+#include "tumble/time_step.h"
+
+namespace tumble {
+
+class BlockAllocator;
+class Body;
+class Draw;
+class Joint;
+
+enum JointType {
+    e_unknownJoint,
+    e_revoluteJoint,
+    e_prismaticJoint,
+    e_distanceJoint,
+    e_pulleyJoint,
+    e_mouseJoint,
+    e_gearJoint,
+    e_wheelJoint,
+    e_weldJoint,
+    e_frictionJoint,
+    e_ropeJoint,
+    e_motorJoint
+};
+
+/// A link in a body's joint list: one joint and the body on its other side.
+struct JointEdge {
+    Body* other = nullptr;
+    Joint* joint = nullptr;
+    JointEdge* prev = nullptr;
+    JointEdge* next = nullptr;
+};
+
+/// The fields every joint definition has. The joint types' definitions derive from it and set type.
+struct JointDef {
+    /// Which joint to create; set by the derived definition.
+    JointType type = e_unknownJoint;
+    /// Application data.
+    void* userData = nullptr;
+    /// The first body; must be set and differ from bodyB.
+    Body* bodyA = nullptr;
+    /// The second body.
+    Body* bodyB = nullptr;
+    /// Whether the two bodies still collide with each other.
+    bool collideConnected = false;
+};
+
+/// A constraint between two bodies. Created by World::CreateJoint and destroyed by World::DestroyJoint (or with
+/// either body, telling the DestructionListener).
+class Joint {
+  public:
+    JointType GetType() const { return m_type; }
+    Body* GetBodyA() { return m_bodyA; }
+    const Body* GetBodyA() const { return m_bodyA; }
+    Body* GetBodyB() { return m_bodyB; }
+    const Body* GetBodyB() const { return m_bodyB; }
+
+    /// The anchor on body A in world coordinates (m).
+    virtual Vec2 GetAnchorA() const = 0;
+    /// The anchor on body B in world coordinates (m).
+    virtual Vec2 GetAnchorB() const = 0;
+    /// The force (N) the joint applied on body B at its anchor in the last step; inv_dt is 1 / step (1/s).
+    virtual Vec2 GetReactionForce(float inv_dt) const = 0;
+    /// The torque (N m) the joint applied on body B in the last step.
+    virtual float GetReactionTorque(float inv_dt) const = 0;
+
+    /// The next joint in the world's list, or nullptr.
+    Joint* GetNext() { return m_next; }
+    const Joint* GetNext() const { return m_next; }
+    void* GetUserData() const { return m_userData; }
+    void SetUserData(void* data) { m_userData = data; }
+    /// False when either body is disabled.
+    bool IsEnabled() const;
+    bool GetCollideConnected() const { return m_collideConnected; }
+    /// Called by World::ShiftOrigin for joints that keep world-space data (e.g. a mouse target).
+    virtual void ShiftOrigin(const Vec2& newOrigin) { (void)newOrigin; }
+    /// Draws the joint for World::DebugDraw; the default draws the anchors and the bodies' origins.
+    virtual void Draw(tumble::Draw* draw) const;
+
+  protected:
+    friend class World;
+    friend struct WorldSolver;
+    friend Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator);
+
+    explicit Joint(const JointDef* def);
+    virtual ~Joint() = default;
+
+    // ---- Solver hooks: each works on data.bodies[m_indexA] and data.bodies[m_indexB]. ----
+    /// Computes the effective masses and biases for this step.
+    virtual void InitVelocityConstraints(const SolverData& data) = 0;
+    /// Applies the accumulated impulses of the previous step, scaled by data.step.dtRatio (warm starting);
+    /// called only when warm starting is on (otherwise the joint should zero them in InitVelocityConstraints).
+    virtual void WarmStart(const SolverData& data) = 0;
+    /// One sequential-impulse iteration of the velocity phase.
+    virtual void SolveVelocityConstraints(const SolverData& data) = 0;
+    /// One non-linear Gauss-Seidel iteration of the position phase; true when the error is within tolerance.
+    virtual bool SolvePositionConstraints(const SolverData& data) = 0;
+
+    JointType m_type;
+    Joint* m_prev = nullptr;
+    Joint* m_next = nullptr;
+    JointEdge m_edgeA;
+    JointEdge m_edgeB;
+    Body* m_bodyA;
+    Body* m_bodyB;
+    /// The bodies' slots in the solver arrays for the current island (set by the island builder).
+    int32_t m_indexA = -1;
+    int32_t m_indexB = -1;
+    bool m_islandFlag = false;
+    bool m_collideConnected;
+    void* m_userData;
+    /// Bytes allocated for the derived object, so that the world can free it without knowing its type.
+    int32_t m_allocationSize = 0;
+};
+
+/// Creates the joint a definition describes, placement-new into allocator memory; nullptr (with an error) for a
+/// type not implemented. Implemented by the joints module; the world calls it from CreateJoint.
+Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator);
+
+} // namespace tumble

@@ -1,0 +1,154 @@
+// The world (the book's Section 6.5.1): owns bodies, fixtures, joints and contacts, steps the simulation and
+// answers queries. A program may run several worlds at once; a world holds no global state.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tumble/block_allocator.h"
+#include "tumble/body.h"
+#include "tumble/contact_manager.h"
+#include "tumble/joint.h"
+#include "tumble/math.h"
+#include "tumble/time_step.h"
+#include "tumble/world_callbacks.h"
+
+namespace tumble {
+
+class Draw;
+struct AABB;
+struct BodyDef;
+struct JointDef;
+struct WorldScratch;
+
+class World {
+  public:
+    /// A world with the given gravity (m/s^2), e.g. (0, -10).
+    explicit World(const Vec2& gravity);
+    /// Destroys everything in the world without calling any listener.
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    /// Listeners and hooks; the world does not own them (pass nullptr to remove).
+    void SetDestructionListener(DestructionListener* listener) { m_destructionListener = listener; }
+    /// Replaces the default filter (the book's category/mask/group rules); nullptr restores the default.
+    void SetContactFilter(ContactFilter* filter);
+    void SetContactListener(ContactListener* listener) { m_contactManager.m_contactListener = listener; }
+    void SetDebugDraw(Draw* debugDraw) { m_debugDraw = debugDraw; }
+    /// Draws the world through the debug draw set by SetDebugDraw, as its flags select.
+    void DebugDraw();
+
+    /// Creates a body. Returns nullptr (with an error) for a bad definition or during a callback of Step.
+    Body* CreateBody(const BodyDef* def);
+    /// Destroys a body with its fixtures, joints and contacts (EndContact for touching contacts; the destruction
+    /// listener hears of the joints and fixtures). Refused during a callback of Step.
+    void DestroyBody(Body* body);
+    /// Creates a joint; returns nullptr (with an error) for a bad definition or during a callback of Step.
+    Joint* CreateJoint(const JointDef* def);
+    /// Destroys a joint. Refused during a callback of Step.
+    void DestroyJoint(Joint* joint);
+
+    /// Advances the world by timeStep seconds: collision, the solver (velocityIterations sequential-impulse
+    /// and positionIterations position iterations; the book uses 1/60 s, 8 and 3), then continuous collision.
+    void Step(float timeStep, int32_t velocityIterations, int32_t positionIterations);
+    /// Zeroes the forces on all bodies (Step does it itself unless SetAutoClearForces(false)).
+    void ClearForces();
+
+    /// Calls callback->ReportFixture for every fixture whose fat AABB overlaps aabb.
+    void QueryAABB(QueryCallback* callback, const AABB& aabb) const;
+    /// Casts the ray p1->p2 and calls callback->ReportFixture for each fixture hit, clipped by its return value.
+    void RayCast(RayCastCallback* callback, const Vec2& point1, const Vec2& point2) const;
+
+    Body* GetBodyList() { return m_bodyList; }
+    const Body* GetBodyList() const { return m_bodyList; }
+    Joint* GetJointList() { return m_jointList; }
+    const Joint* GetJointList() const { return m_jointList; }
+    /// All contacts (touching or not); check Contact::IsTouching.
+    Contact* GetContactList() { return m_contactManager.m_contactList; }
+    const Contact* GetContactList() const { return m_contactManager.m_contactList; }
+
+    void SetAllowSleeping(bool flag);
+    bool GetAllowSleeping() const { return m_allowSleep; }
+    void SetWarmStarting(bool flag) { m_warmStarting = flag; }
+    bool GetWarmStarting() const { return m_warmStarting; }
+    void SetContinuousPhysics(bool flag) { m_continuousPhysics = flag; }
+    bool GetContinuousPhysics() const { return m_continuousPhysics; }
+    /// Debugging aid: one time-of-impact event per step.
+    void SetSubStepping(bool flag) { m_subStepping = flag; }
+    bool GetSubStepping() const { return m_subStepping; }
+
+    int32_t GetProxyCount() const;
+    int32_t GetBodyCount() const { return m_bodyCount; }
+    int32_t GetJointCount() const { return m_jointCount; }
+    int32_t GetContactCount() const { return m_contactManager.m_contactCount; }
+    int32_t GetTreeHeight() const;
+    int32_t GetTreeBalance() const;
+    float GetTreeQuality() const;
+
+    /// Gravity (m/s^2). A non-finite value is rejected.
+    void SetGravity(const Vec2& gravity);
+    Vec2 GetGravity() const { return m_gravity; }
+
+    /// True while Step runs (inside callbacks): creating and destroying is refused then.
+    bool IsLocked() const { return m_locked; }
+    void SetAutoClearForces(bool flag) { m_clearForces = flag; }
+    bool GetAutoClearForces() const { return m_clearForces; }
+
+    /// Moves the world origin to newOrigin, for large worlds: every position p becomes p - newOrigin.
+    void ShiftOrigin(const Vec2& newOrigin);
+
+    const ContactManager& GetContactManager() const { return m_contactManager; }
+    /// Timings of the last Step.
+    const Profile& GetProfile() const { return m_profile; }
+
+    /// Appends a human-readable description of the whole world state (bodies, fixtures, shapes, joints) to out,
+    /// for bug reports. The engine does no I/O: print or save the string yourself.
+    void Dump(std::string* out) const;
+    /// The same text, line by line, to a callback.
+    void Dump(void (*printLine)(const char* line, void* context), void* context) const;
+    /// A 64-bit hash of the simulation state (every body's transform, sweep and velocities, bit for bit, and the
+    /// contacts' impulses): equal hashes mean identical runs (determinism checks).
+    uint64_t Hash() const;
+
+  private:
+    friend class Body;
+    friend class Fixture;
+    friend class ContactManager;
+    friend class FixedStepDriver;
+    friend struct WorldSolver;
+
+    void Solve(const TimeStep& step);
+    void SolveTOI(const TimeStep& step);
+    /// Reports the misuse of `call` during Step; true when the call must be refused.
+    bool RefuseWhenLocked(const char* call) const;
+
+    BlockAllocator m_blockAllocator;
+    ContactManager m_contactManager;
+    ContactFilter m_defaultFilter;
+    WorldScratch* m_scratch; // per-step buffers, reused from step to step
+
+    Body* m_bodyList = nullptr;
+    Joint* m_jointList = nullptr;
+    int32_t m_bodyCount = 0;
+    int32_t m_jointCount = 0;
+
+    Vec2 m_gravity;
+    bool m_allowSleep = true;
+
+    DestructionListener* m_destructionListener = nullptr;
+    Draw* m_debugDraw = nullptr;
+
+    float m_inv_dt0 = 0.0f; // the previous step's 1/dt, for warm-start rescaling
+    bool m_newContacts = false;
+    bool m_locked = false;
+    bool m_clearForces = true;
+    bool m_warmStarting = true;
+    bool m_continuousPhysics = true;
+    bool m_subStepping = false;
+    bool m_stepComplete = true;
+
+    Profile m_profile;
+};
+
+} // namespace tumble

@@ -1,0 +1,159 @@
+// The contact manager: broad-phase pairs to contacts (Section 6.3.2), the narrow-phase update, and the book's
+// filtering rules (Section 6.5.2).
+#include "tumble/contact_manager.h"
+
+#include "tumble/block_allocator.h"
+#include "tumble/body.h"
+#include "tumble/contact.h"
+#include "tumble/fixture.h"
+#include "tumble/world_callbacks.h"
+
+namespace tumble {
+
+bool ContactFilter::ShouldCollide(Fixture* fixtureA, Fixture* fixtureB) {
+    const Filter& filterA = fixtureA->GetFilterData();
+    const Filter& filterB = fixtureB->GetFilterData();
+    // The group takes precedence over the categories.
+    if (filterA.groupIndex == filterB.groupIndex && filterA.groupIndex != 0) return filterA.groupIndex > 0;
+    return (filterA.maskBits & filterB.categoryBits) != 0 && (filterA.categoryBits & filterB.maskBits) != 0;
+}
+
+ContactManager::ContactManager() : m_contactFilter(nullptr) {}
+
+void ContactManager::Destroy(Contact* c) {
+    Fixture* fixtureA = c->GetFixtureA();
+    Fixture* fixtureB = c->GetFixtureB();
+    Body* bodyA = fixtureA->GetBody();
+    Body* bodyB = fixtureB->GetBody();
+
+    if (m_contactListener != nullptr && c->IsTouching()) m_contactListener->EndContact(c);
+
+    // Out of the world's list.
+    if (c->m_prev != nullptr) c->m_prev->m_next = c->m_next;
+    if (c->m_next != nullptr) c->m_next->m_prev = c->m_prev;
+    if (c == m_contactList) m_contactList = c->m_next;
+
+    // Out of body A's list.
+    if (c->m_nodeA.prev != nullptr) c->m_nodeA.prev->next = c->m_nodeA.next;
+    if (c->m_nodeA.next != nullptr) c->m_nodeA.next->prev = c->m_nodeA.prev;
+    if (&c->m_nodeA == bodyA->m_contactList) bodyA->m_contactList = c->m_nodeA.next;
+
+    // Out of body B's list.
+    if (c->m_nodeB.prev != nullptr) c->m_nodeB.prev->next = c->m_nodeB.next;
+    if (c->m_nodeB.next != nullptr) c->m_nodeB.next->prev = c->m_nodeB.prev;
+    if (&c->m_nodeB == bodyB->m_contactList) bodyB->m_contactList = c->m_nodeB.next;
+
+    Contact::Destroy(c, m_allocator);
+    --m_contactCount;
+}
+
+void ContactManager::Collide() {
+    Contact* c = m_contactList;
+    while (c != nullptr) {
+        Fixture* fixtureA = c->GetFixtureA();
+        Fixture* fixtureB = c->GetFixtureB();
+        const int32_t indexA = c->GetChildIndexA();
+        const int32_t indexB = c->GetChildIndexB();
+        Body* bodyA = fixtureA->GetBody();
+        Body* bodyB = fixtureB->GetBody();
+
+        // SetFilterData (or a joint) asked for this contact to be checked again.
+        if ((c->m_flags & Contact::e_filterFlag) != 0) {
+            if (!bodyB->ShouldCollide(bodyA) ||
+                (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB))) {
+                Contact* gone = c;
+                c = gone->GetNext();
+                Destroy(gone);
+                continue;
+            }
+            c->m_flags &= ~Contact::e_filterFlag;
+        }
+
+        // Contacts between sleeping or static bodies do not change.
+        const bool activeA = bodyA->IsAwake() && bodyA->GetType() != staticBody;
+        const bool activeB = bodyB->IsAwake() && bodyB->GetType() != staticBody;
+        if (!activeA && !activeB) {
+            c = c->GetNext();
+            continue;
+        }
+
+        // The fat AABBs parted: the contact goes (Section 6.3.2).
+        const int32_t proxyIdA = fixtureA->m_proxies[indexA].proxyId;
+        const int32_t proxyIdB = fixtureB->m_proxies[indexB].proxyId;
+        if (!m_broadPhase.TestOverlap(proxyIdA, proxyIdB)) {
+            Contact* gone = c;
+            c = gone->GetNext();
+            Destroy(gone);
+            continue;
+        }
+
+        c->Update(m_contactListener);
+        c = c->GetNext();
+    }
+}
+
+void ContactManager::FindNewContacts() {
+    m_broadPhase.UpdatePairs(this);
+}
+
+void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
+    const FixtureProxy* proxyA = static_cast<const FixtureProxy*>(proxyUserDataA);
+    const FixtureProxy* proxyB = static_cast<const FixtureProxy*>(proxyUserDataB);
+    Fixture* fixtureA = proxyA->fixture;
+    Fixture* fixtureB = proxyB->fixture;
+    const int32_t indexA = proxyA->childIndex;
+    const int32_t indexB = proxyB->childIndex;
+    Body* bodyA = fixtureA->GetBody();
+    Body* bodyB = fixtureB->GetBody();
+
+    // Fixtures of one body never collide.
+    if (bodyA == bodyB) return;
+
+    // Already a contact for this pair of children?
+    const ContactEdge* edge = bodyB->m_contactList;
+    while (edge != nullptr) {
+        if (edge->other == bodyA) {
+            const Contact* existing = edge->contact;
+            const Fixture* fA = existing->GetFixtureA();
+            const Fixture* fB = existing->GetFixtureB();
+            const int32_t iA = existing->GetChildIndexA();
+            const int32_t iB = existing->GetChildIndexB();
+            if (fA == fixtureA && fB == fixtureB && iA == indexA && iB == indexB) return;
+            if (fA == fixtureB && fB == fixtureA && iA == indexB && iB == indexA) return;
+        }
+        edge = edge->next;
+    }
+
+    if (!bodyB->ShouldCollide(bodyA)) return;
+    if (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB)) return;
+
+    Contact* c = Contact::Create(fixtureA, indexA, fixtureB, indexB, m_allocator);
+    if (c == nullptr) return;
+
+    // The pair table may have swapped the fixtures.
+    bodyA = c->GetFixtureA()->GetBody();
+    bodyB = c->GetFixtureB()->GetBody();
+
+    c->m_prev = nullptr;
+    c->m_next = m_contactList;
+    if (m_contactList != nullptr) m_contactList->m_prev = c;
+    m_contactList = c;
+
+    c->m_nodeA.contact = c;
+    c->m_nodeA.other = bodyB;
+    c->m_nodeA.prev = nullptr;
+    c->m_nodeA.next = bodyA->m_contactList;
+    if (bodyA->m_contactList != nullptr) bodyA->m_contactList->prev = &c->m_nodeA;
+    bodyA->m_contactList = &c->m_nodeA;
+
+    c->m_nodeB.contact = c;
+    c->m_nodeB.other = bodyA;
+    c->m_nodeB.prev = nullptr;
+    c->m_nodeB.next = bodyB->m_contactList;
+    if (bodyB->m_contactList != nullptr) bodyB->m_contactList->prev = &c->m_nodeB;
+    bodyB->m_contactList = &c->m_nodeB;
+
+    ++m_contactCount;
+}
+
+} // namespace tumble

@@ -1,0 +1,168 @@
+// Fixtures: cloning the shape, the broad-phase proxies of each child, and filtering changes (Section 6.5.2).
+#include "tumble/fixture.h"
+
+#include <new>
+
+#include "tumble/block_allocator.h"
+#include "tumble/body.h"
+#include "tumble/broad_phase.h"
+#include "tumble/chain_shape.h"
+#include "tumble/circle_shape.h"
+#include "tumble/contact.h"
+#include "tumble/edge_shape.h"
+#include "tumble/error.h"
+#include "tumble/polygon_shape.h"
+#include "tumble/world.h"
+
+namespace tumble {
+
+void Fixture::Create(BlockAllocator* allocator, Body* body, const FixtureDef* def) {
+    m_userData = def->userData;
+    m_friction = def->friction;
+    m_restitution = def->restitution;
+    m_body = body;
+    m_next = nullptr;
+    m_filter = def->filter;
+    m_isSensor = def->isSensor;
+    m_shape = def->shape->Clone(allocator);
+    const int32_t childCount = m_shape->GetChildCount();
+    m_proxies = static_cast<FixtureProxy*>(
+        allocator->Allocate(static_cast<int32_t>(sizeof(FixtureProxy)) * Max(childCount, int32_t(1))));
+    for (int32_t i = 0; i < childCount; ++i)
+        new (&m_proxies[i]) FixtureProxy;
+    m_proxyCount = 0;
+    m_density = def->density;
+}
+
+void Fixture::Destroy(BlockAllocator* allocator) {
+    TUMBLE_ASSERT(m_proxyCount == 0);
+    const int32_t childCount = m_shape->GetChildCount();
+    allocator->Free(m_proxies, static_cast<int32_t>(sizeof(FixtureProxy)) * Max(childCount, int32_t(1)));
+    m_proxies = nullptr;
+
+    // The shape was cloned into the allocator: destroy it and free the block of its concrete size.
+    int32_t size = 0;
+    switch (m_shape->GetType()) {
+        case Shape::e_circle:
+            size = static_cast<int32_t>(sizeof(CircleShape));
+            break;
+        case Shape::e_edge:
+            size = static_cast<int32_t>(sizeof(EdgeShape));
+            break;
+        case Shape::e_polygon:
+            size = static_cast<int32_t>(sizeof(PolygonShape));
+            break;
+        case Shape::e_chain:
+            size = static_cast<int32_t>(sizeof(ChainShape));
+            break;
+        default:
+            break;
+    }
+    m_shape->~Shape();
+    allocator->Free(m_shape, size);
+    m_shape = nullptr;
+}
+
+void Fixture::CreateProxies(BroadPhase* broadPhase, const Transform& xf) {
+    TUMBLE_ASSERT(m_proxyCount == 0);
+    m_proxyCount = m_shape->GetChildCount();
+    for (int32_t i = 0; i < m_proxyCount; ++i) {
+        FixtureProxy* proxy = m_proxies + i;
+        m_shape->ComputeAABB(&proxy->aabb, xf, i);
+        proxy->fixture = this;
+        proxy->childIndex = i;
+        proxy->proxyId = broadPhase->CreateProxy(proxy->aabb, proxy);
+    }
+}
+
+void Fixture::DestroyProxies(BroadPhase* broadPhase) {
+    for (int32_t i = 0; i < m_proxyCount; ++i) {
+        broadPhase->DestroyProxy(m_proxies[i].proxyId);
+        m_proxies[i].proxyId = BroadPhase::e_nullProxy;
+    }
+    m_proxyCount = 0;
+}
+
+void Fixture::Synchronize(BroadPhase* broadPhase, const Transform& xf1, const Transform& xf2) {
+    for (int32_t i = 0; i < m_proxyCount; ++i) {
+        FixtureProxy* proxy = m_proxies + i;
+        // The proxy covers the whole sweep of the step, so that fast bodies find their pairs.
+        AABB aabb1, aabb2;
+        m_shape->ComputeAABB(&aabb1, xf1, proxy->childIndex);
+        m_shape->ComputeAABB(&aabb2, xf2, proxy->childIndex);
+        proxy->aabb.Combine(aabb1, aabb2);
+        const Vec2 displacement = aabb2.GetCenter() - aabb1.GetCenter();
+        broadPhase->MoveProxy(proxy->proxyId, proxy->aabb, displacement);
+    }
+}
+
+void Fixture::SetFilterData(const Filter& filter) {
+    if (m_body->GetWorld()->IsLocked()) {
+        TUMBLE_ERROR("Fixture::SetFilterData", "called during a callback of World::Step; the filter is unchanged");
+        return;
+    }
+    m_filter = filter;
+    Refilter();
+}
+
+void Fixture::Refilter() {
+    // Existing contacts are re-filtered at the next step's Collide.
+    for (ContactEdge* edge = m_body->GetContactList(); edge != nullptr; edge = edge->next) {
+        Contact* contact = edge->contact;
+        if (contact->GetFixtureA() == this || contact->GetFixtureB() == this) contact->m_flags |= Contact::e_filterFlag;
+    }
+    World* world = m_body->GetWorld();
+    if (world == nullptr) return;
+    // Touch the proxies so that the broad-phase reports their pairs again (a pair filtered out before may now
+    // collide).
+    BroadPhase* broadPhase = &world->m_contactManager.m_broadPhase;
+    for (int32_t i = 0; i < m_proxyCount; ++i)
+        broadPhase->TouchProxy(m_proxies[i].proxyId);
+    world->m_newContacts = true;
+}
+
+void Fixture::SetSensor(bool sensor) {
+    if (sensor != m_isSensor) {
+        m_body->SetAwake(true);
+        m_isSensor = sensor;
+    }
+}
+
+bool Fixture::TestPoint(const Vec2& p) const {
+    return m_shape->TestPoint(m_body->GetTransform(), p);
+}
+
+bool Fixture::RayCast(RayCastOutput* output, const RayCastInput& input, int32_t childIndex) const {
+    return m_shape->RayCast(output, input, m_body->GetTransform(), childIndex);
+}
+
+void Fixture::GetMassData(MassData* massData) const {
+    m_shape->ComputeMass(massData, m_density);
+}
+
+void Fixture::SetDensity(float density) {
+    if (!IsValid(density) || density < 0.0f) {
+        TUMBLE_ERROR("Fixture::SetDensity", "density %g must be finite and >= 0; unchanged", double(density));
+        return;
+    }
+    m_density = density;
+}
+
+void Fixture::SetFriction(float friction) {
+    if (!IsValid(friction) || friction < 0.0f) {
+        TUMBLE_ERROR("Fixture::SetFriction", "friction %g must be finite and >= 0; unchanged", double(friction));
+        return;
+    }
+    m_friction = friction;
+}
+
+void Fixture::SetRestitution(float restitution) {
+    if (!IsValid(restitution) || restitution < 0.0f) {
+        TUMBLE_ERROR("Fixture::SetRestitution", "restitution %g must be finite and >= 0; unchanged",
+                     double(restitution));
+        return;
+    }
+    m_restitution = restitution;
+}
+
+} // namespace tumble

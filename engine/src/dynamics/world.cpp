@@ -1,0 +1,348 @@
+// The world: factories for bodies and joints, the step's outer loop, and the switches (Section 6.5.1).
+#include "tumble/world.h"
+
+#include <new>
+
+#include "tumble/contact.h"
+#include "tumble/error.h"
+#include "tumble/fixture.h"
+#include "tumble/timer.h"
+#include "world_scratch.h"
+
+namespace tumble {
+
+World::World(const Vec2& gravity) : m_scratch(new WorldScratch), m_gravity(gravity) {
+    m_contactManager.m_allocator = &m_blockAllocator;
+    m_contactManager.m_contactFilter = &m_defaultFilter;
+    if (!gravity.IsValid()) {
+        TUMBLE_ERROR("World::World", "gravity (%g, %g) must be finite; using zero", double(gravity.x),
+                     double(gravity.y));
+        m_gravity.SetZero();
+    }
+}
+
+World::~World() {
+    // Shapes may own memory (chains), and joints are polymorphic: run their destructors. Contacts and proxies
+    // need none; the allocators release their chunks.
+    Body* b = m_bodyList;
+    while (b != nullptr) {
+        Body* nextBody = b->m_next;
+        Fixture* f = b->m_fixtureList;
+        while (f != nullptr) {
+            Fixture* nextFixture = f->m_next;
+            f->m_proxyCount = 0;
+            f->Destroy(&m_blockAllocator);
+            f->~Fixture();
+            f = nextFixture;
+        }
+        b->~Body();
+        b = nextBody;
+    }
+    Joint* j = m_jointList;
+    while (j != nullptr) {
+        Joint* nextJoint = j->m_next;
+        j->~Joint();
+        j = nextJoint;
+    }
+    delete m_scratch;
+}
+
+bool World::RefuseWhenLocked(const char* call) const {
+    if (!m_locked) return false;
+    TUMBLE_ERROR(call, "called during a callback of World::Step; refused (record it and do it after Step)");
+    return true;
+}
+
+void World::SetContactFilter(ContactFilter* filter) {
+    m_contactManager.m_contactFilter = filter != nullptr ? filter : &m_defaultFilter;
+}
+
+Body* World::CreateBody(const BodyDef* def) {
+    if (RefuseWhenLocked("World::CreateBody")) return nullptr;
+    if (def == nullptr) {
+        TUMBLE_ERROR("World::CreateBody", "the definition is null; no body created");
+        return nullptr;
+    }
+    if (!def->position.IsValid() || !IsValid(def->angle)) {
+        TUMBLE_ERROR("World::CreateBody", "position (%g, %g) and angle %g must be finite; no body created",
+                     double(def->position.x), double(def->position.y), double(def->angle));
+        return nullptr;
+    }
+    if (!def->linearVelocity.IsValid() || !IsValid(def->angularVelocity)) {
+        TUMBLE_ERROR("World::CreateBody", "velocities (%g, %g) and %g must be finite; no body created",
+                     double(def->linearVelocity.x), double(def->linearVelocity.y), double(def->angularVelocity));
+        return nullptr;
+    }
+    if (!IsValid(def->linearDamping) || def->linearDamping < 0.0f || !IsValid(def->angularDamping) ||
+        def->angularDamping < 0.0f) {
+        TUMBLE_ERROR("World::CreateBody", "damping %g and %g must be finite and >= 0; no body created",
+                     double(def->linearDamping), double(def->angularDamping));
+        return nullptr;
+    }
+    if (!IsValid(def->gravityScale)) {
+        TUMBLE_ERROR("World::CreateBody", "gravityScale %g must be finite; no body created", double(def->gravityScale));
+        return nullptr;
+    }
+    if (def->type != staticBody && def->type != kinematicBody && def->type != dynamicBody) {
+        TUMBLE_ERROR("World::CreateBody", "type %d is not a BodyType; no body created", int(def->type));
+        return nullptr;
+    }
+
+    void* memory = m_blockAllocator.Allocate(static_cast<int32_t>(sizeof(Body)));
+    Body* b = new (memory) Body(def, this);
+    b->m_prev = nullptr;
+    b->m_next = m_bodyList;
+    if (m_bodyList != nullptr) m_bodyList->m_prev = b;
+    m_bodyList = b;
+    ++m_bodyCount;
+    return b;
+}
+
+void World::DestroyBody(Body* b) {
+    if (RefuseWhenLocked("World::DestroyBody")) return;
+    if (b == nullptr || b->m_world != this) {
+        TUMBLE_ERROR("World::DestroyBody", "the body is null or belongs to another world; nothing destroyed");
+        return;
+    }
+
+    // Its joints go first (the listener hears of them).
+    JointEdge* je = b->m_jointList;
+    while (je != nullptr) {
+        JointEdge* next = je->next;
+        if (m_destructionListener != nullptr) m_destructionListener->SayGoodbye(je->joint);
+        DestroyJoint(je->joint);
+        b->m_jointList = next;
+        je = next;
+    }
+    b->m_jointList = nullptr;
+
+    // Then its contacts (EndContact for the touching ones).
+    b->DestroyContacts();
+
+    // Then its fixtures.
+    Fixture* f = b->m_fixtureList;
+    while (f != nullptr) {
+        Fixture* next = f->m_next;
+        if (m_destructionListener != nullptr) m_destructionListener->SayGoodbye(f);
+        f->DestroyProxies(&m_contactManager.m_broadPhase);
+        f->Destroy(&m_blockAllocator);
+        f->~Fixture();
+        m_blockAllocator.Free(f, static_cast<int32_t>(sizeof(Fixture)));
+        b->m_fixtureList = next;
+        --b->m_fixtureCount;
+        f = next;
+    }
+    b->m_fixtureList = nullptr;
+    b->m_fixtureCount = 0;
+
+    if (b->m_prev != nullptr) b->m_prev->m_next = b->m_next;
+    if (b->m_next != nullptr) b->m_next->m_prev = b->m_prev;
+    if (b == m_bodyList) m_bodyList = b->m_next;
+    --m_bodyCount;
+    b->~Body();
+    m_blockAllocator.Free(b, static_cast<int32_t>(sizeof(Body)));
+}
+
+Joint* World::CreateJoint(const JointDef* def) {
+    if (RefuseWhenLocked("World::CreateJoint")) return nullptr;
+    if (def == nullptr || def->bodyA == nullptr || def->bodyB == nullptr) {
+        TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
+        return nullptr;
+    }
+    if (def->bodyA == def->bodyB) {
+        TUMBLE_ERROR("World::CreateJoint", "a joint between a body and itself; no joint created");
+        return nullptr;
+    }
+    if (def->bodyA->m_world != this || def->bodyB->m_world != this) {
+        TUMBLE_ERROR("World::CreateJoint", "the bodies belong to another world; no joint created");
+        return nullptr;
+    }
+    Joint* j = CreateJointOfType(def, &m_blockAllocator);
+    if (j == nullptr) return nullptr;
+
+    j->m_prev = nullptr;
+    j->m_next = m_jointList;
+    if (m_jointList != nullptr) m_jointList->m_prev = j;
+    m_jointList = j;
+    ++m_jointCount;
+
+    Body* bodyA = j->m_bodyA;
+    Body* bodyB = j->m_bodyB;
+    j->m_edgeA.joint = j;
+    j->m_edgeA.other = bodyB;
+    j->m_edgeA.prev = nullptr;
+    j->m_edgeA.next = bodyA->m_jointList;
+    if (bodyA->m_jointList != nullptr) bodyA->m_jointList->prev = &j->m_edgeA;
+    bodyA->m_jointList = &j->m_edgeA;
+
+    j->m_edgeB.joint = j;
+    j->m_edgeB.other = bodyA;
+    j->m_edgeB.prev = nullptr;
+    j->m_edgeB.next = bodyB->m_jointList;
+    if (bodyB->m_jointList != nullptr) bodyB->m_jointList->prev = &j->m_edgeB;
+    bodyB->m_jointList = &j->m_edgeB;
+
+    // A joint that stops its bodies colliding: re-filter their contacts at the next step.
+    if (!def->collideConnected) {
+        for (ContactEdge* edge = bodyB->m_contactList; edge != nullptr; edge = edge->next) {
+            if (edge->other == bodyA) edge->contact->m_flags |= Contact::e_filterFlag;
+        }
+    }
+    return j;
+}
+
+void World::DestroyJoint(Joint* j) {
+    if (RefuseWhenLocked("World::DestroyJoint")) return;
+    if (j == nullptr) {
+        TUMBLE_ERROR("World::DestroyJoint", "the joint is null; nothing destroyed");
+        return;
+    }
+    const bool collideConnected = j->m_collideConnected;
+
+    if (j->m_prev != nullptr) j->m_prev->m_next = j->m_next;
+    if (j->m_next != nullptr) j->m_next->m_prev = j->m_prev;
+    if (j == m_jointList) m_jointList = j->m_next;
+
+    Body* bodyA = j->m_bodyA;
+    Body* bodyB = j->m_bodyB;
+    bodyA->SetAwake(true);
+    bodyB->SetAwake(true);
+
+    if (j->m_edgeA.prev != nullptr) j->m_edgeA.prev->next = j->m_edgeA.next;
+    if (j->m_edgeA.next != nullptr) j->m_edgeA.next->prev = j->m_edgeA.prev;
+    if (&j->m_edgeA == bodyA->m_jointList) bodyA->m_jointList = j->m_edgeA.next;
+    if (j->m_edgeB.prev != nullptr) j->m_edgeB.prev->next = j->m_edgeB.next;
+    if (j->m_edgeB.next != nullptr) j->m_edgeB.next->prev = j->m_edgeB.prev;
+    if (&j->m_edgeB == bodyB->m_jointList) bodyB->m_jointList = j->m_edgeB.next;
+
+    const int32_t size = j->m_allocationSize;
+    j->~Joint();
+    m_blockAllocator.Free(j, size);
+    --m_jointCount;
+
+    // The bodies may collide again: look at their contacts at the next step.
+    if (!collideConnected) {
+        for (ContactEdge* edge = bodyB->m_contactList; edge != nullptr; edge = edge->next) {
+            if (edge->other == bodyA) edge->contact->m_flags |= Contact::e_filterFlag;
+        }
+    }
+}
+
+void World::SetAllowSleeping(bool flag) {
+    if (flag == m_allowSleep) return;
+    m_allowSleep = flag;
+    if (!m_allowSleep) {
+        for (Body* b = m_bodyList; b != nullptr; b = b->m_next)
+            b->SetAwake(true);
+    }
+}
+
+void World::SetGravity(const Vec2& gravity) {
+    if (!gravity.IsValid()) {
+        TUMBLE_ERROR("World::SetGravity", "gravity (%g, %g) must be finite; unchanged", double(gravity.x),
+                     double(gravity.y));
+        return;
+    }
+    m_gravity = gravity;
+}
+
+void World::Step(float timeStep, int32_t velocityIterations, int32_t positionIterations) {
+    if (RefuseWhenLocked("World::Step")) return;
+    if (!IsValid(timeStep) || timeStep < 0.0f) {
+        TUMBLE_ERROR("World::Step", "time step %g must be finite and >= 0; nothing done", double(timeStep));
+        return;
+    }
+    if (velocityIterations < 0 || positionIterations < 0) {
+        TUMBLE_ERROR("World::Step", "iteration counts %d and %d must be >= 0; using 0", velocityIterations,
+                     positionIterations);
+        velocityIterations = Max(velocityIterations, int32_t(0));
+        positionIterations = Max(positionIterations, int32_t(0));
+    }
+
+    Timer stepTimer;
+    m_profile = Profile{};
+
+    // Fixtures created since the last step need their pairs.
+    if (m_newContacts) {
+        Timer timer;
+        m_contactManager.FindNewContacts();
+        m_newContacts = false;
+        m_profile.broadphase += timer.GetMilliseconds();
+    }
+
+    m_locked = true;
+
+    TimeStep step;
+    step.dt = timeStep;
+    step.velocityIterations = velocityIterations;
+    step.positionIterations = positionIterations;
+    step.inv_dt = timeStep > 0.0f ? 1.0f / timeStep : 0.0f;
+    step.dtRatio = m_inv_dt0 * timeStep;
+    step.warmStarting = m_warmStarting;
+
+    // The narrow phase: update the contacts.
+    {
+        Timer timer;
+        m_contactManager.Collide();
+        m_profile.collide = timer.GetMilliseconds();
+    }
+
+    // The solver: islands, velocities, positions, sleep.
+    if (m_stepComplete && step.dt > 0.0f) {
+        Timer timer;
+        Solve(step);
+        m_profile.solve = timer.GetMilliseconds();
+    }
+
+    // Continuous collision.
+    if (m_continuousPhysics && step.dt > 0.0f) {
+        Timer timer;
+        SolveTOI(step);
+        m_profile.solveTOI = timer.GetMilliseconds();
+    }
+
+    if (step.dt > 0.0f) m_inv_dt0 = step.inv_dt;
+    if (m_clearForces) ClearForces();
+    m_locked = false;
+    m_profile.step = stepTimer.GetMilliseconds();
+}
+
+void World::ClearForces() {
+    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
+        b->m_force.SetZero();
+        b->m_torque = 0.0f;
+    }
+}
+
+void World::ShiftOrigin(const Vec2& newOrigin) {
+    if (RefuseWhenLocked("World::ShiftOrigin")) return;
+    if (!newOrigin.IsValid()) {
+        TUMBLE_ERROR("World::ShiftOrigin", "origin (%g, %g) must be finite; unchanged", double(newOrigin.x),
+                     double(newOrigin.y));
+        return;
+    }
+    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
+        b->m_xf.p -= newOrigin;
+        b->m_xf0.p -= newOrigin;
+        b->m_sweep.c0 -= newOrigin;
+        b->m_sweep.c -= newOrigin;
+    }
+    for (Joint* j = m_jointList; j != nullptr; j = j->m_next)
+        j->ShiftOrigin(newOrigin);
+    m_contactManager.m_broadPhase.ShiftOrigin(newOrigin);
+}
+
+int32_t World::GetProxyCount() const {
+    return m_contactManager.m_broadPhase.GetProxyCount();
+}
+int32_t World::GetTreeHeight() const {
+    return m_contactManager.m_broadPhase.GetTreeHeight();
+}
+int32_t World::GetTreeBalance() const {
+    return m_contactManager.m_broadPhase.GetTreeBalance();
+}
+float World::GetTreeQuality() const {
+    return m_contactManager.m_broadPhase.GetTreeQuality();
+}
+
+} // namespace tumble

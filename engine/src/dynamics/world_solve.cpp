@@ -1,0 +1,279 @@
+// The solver's outer loop (the book's Sections 6.5.4-6.5.5): islands of awake bodies connected by touching
+// contacts and joints, each solved on the step's contiguous arrays (velocity phase, integration, position phase),
+// then put to sleep when all its bodies have rested long enough.
+#include "tumble/contact.h"
+#include "tumble/error.h"
+#include "tumble/fixture.h"
+#include "tumble/timer.h"
+#include "tumble/world.h"
+#include "world_solver.h"
+
+namespace tumble {
+
+namespace {
+
+SolverBody MakeSolverBody(const Body* b, const Vec2& v, float w) {
+    SolverBody s;
+    s.v = v;
+    s.w = w;
+    s.c = b->GetWorldCenter();
+    s.a = b->GetAngle();
+    return s;
+}
+
+} // namespace
+
+void WorldSolver::BuildIslands(World* world) {
+    WorldScratch& s = *world->m_scratch;
+    s.bodies.clear();
+    s.states.clear();
+    s.contacts.clear();
+    s.joints.clear();
+    s.islands.clear();
+    s.stack.clear();
+    s.velocityConstraints.clear();
+
+    for (Body* b = world->m_bodyList; b != nullptr; b = b->m_next)
+        b->m_flags &= ~Body::e_islandFlag;
+    for (Contact* c = world->m_contactManager.m_contactList; c != nullptr; c = c->m_next)
+        c->m_flags &= ~Contact::e_islandFlag;
+    for (Joint* j = world->m_jointList; j != nullptr; j = j->m_next)
+        j->m_islandFlag = false;
+
+    // Depth-first search from every awake, enabled, non-static body not yet in an island.
+    for (Body* seed = world->m_bodyList; seed != nullptr; seed = seed->m_next) {
+        if ((seed->m_flags & Body::e_islandFlag) != 0) continue;
+        if (!seed->IsAwake() || !seed->IsEnabled()) continue;
+        if (seed->GetType() == staticBody) continue;
+
+        IslandRange island;
+        island.bodyBegin = static_cast<int32_t>(s.bodies.size());
+        island.contactBegin = static_cast<int32_t>(s.contacts.size());
+        island.jointBegin = static_cast<int32_t>(s.joints.size());
+
+        s.stack.push_back(seed);
+        seed->m_flags |= Body::e_islandFlag;
+        while (!s.stack.empty()) {
+            Body* b = s.stack.back();
+            s.stack.pop_back();
+            b->m_islandIndex = static_cast<int32_t>(s.bodies.size());
+            s.bodies.push_back(b);
+            // Joining an awake island wakes a body (without restarting its sleep timer).
+            b->m_flags |= Body::e_awakeFlag;
+
+            // Static bodies do not connect islands: a pile on the ground is not one island with every other pile.
+            if (b->GetType() == staticBody) continue;
+
+            for (ContactEdge* ce = b->m_contactList; ce != nullptr; ce = ce->next) {
+                Contact* contact = ce->contact;
+                if ((contact->m_flags & Contact::e_islandFlag) != 0) continue;
+                if (!contact->IsEnabled() || !contact->IsTouching()) continue;
+                if (contact->m_fixtureA->m_isSensor || contact->m_fixtureB->m_isSensor) continue;
+                s.contacts.push_back(contact);
+                contact->m_flags |= Contact::e_islandFlag;
+                Body* other = ce->other;
+                if ((other->m_flags & Body::e_islandFlag) != 0) continue;
+                s.stack.push_back(other);
+                other->m_flags |= Body::e_islandFlag;
+            }
+
+            for (JointEdge* je = b->m_jointList; je != nullptr; je = je->next) {
+                Joint* joint = je->joint;
+                if (joint->m_islandFlag) continue;
+                Body* other = je->other;
+                if (!other->IsEnabled()) continue;
+                s.joints.push_back(joint);
+                joint->m_islandFlag = true;
+                if ((other->m_flags & Body::e_islandFlag) != 0) continue;
+                s.stack.push_back(other);
+                other->m_flags |= Body::e_islandFlag;
+            }
+        }
+
+        island.bodyCount = static_cast<int32_t>(s.bodies.size()) - island.bodyBegin;
+        island.contactCount = static_cast<int32_t>(s.contacts.size()) - island.contactBegin;
+        island.jointCount = static_cast<int32_t>(s.joints.size()) - island.jointBegin;
+
+        // Record the solver slots now: a static body gets a new slot in each island it belongs to.
+        s.velocityConstraints.resize(s.contacts.size());
+        for (int32_t i = island.contactBegin; i < island.contactBegin + island.contactCount; ++i) {
+            const Contact* c = s.contacts[static_cast<std::size_t>(i)];
+            ContactVelocityConstraint& vc = s.velocityConstraints[static_cast<std::size_t>(i)];
+            vc.indexA = c->m_fixtureA->m_body->m_islandIndex;
+            vc.indexB = c->m_fixtureB->m_body->m_islandIndex;
+        }
+        for (int32_t i = island.jointBegin; i < island.jointBegin + island.jointCount; ++i) {
+            Joint* j = s.joints[static_cast<std::size_t>(i)];
+            j->m_indexA = j->m_bodyA->m_islandIndex;
+            j->m_indexB = j->m_bodyB->m_islandIndex;
+        }
+
+        // Static bodies may join other islands too.
+        for (int32_t i = island.bodyBegin; i < island.bodyBegin + island.bodyCount; ++i) {
+            Body* b = s.bodies[static_cast<std::size_t>(i)];
+            if (b->GetType() == staticBody) b->m_flags &= ~Body::e_islandFlag;
+        }
+        s.islands.push_back(island);
+    }
+
+    s.states.resize(s.bodies.size());
+    s.positionConstraints.resize(s.contacts.size());
+}
+
+void WorldSolver::Report(ContactListener* listener, Contact* const* contacts, const ContactVelocityConstraint* vcs,
+                         int32_t count) {
+    if (listener == nullptr) return;
+    for (int32_t i = 0; i < count; ++i) {
+        const ContactVelocityConstraint& vc = vcs[i];
+        ContactImpulse impulse;
+        impulse.count = vc.pointCount;
+        for (int32_t j = 0; j < vc.pointCount; ++j) {
+            impulse.normalImpulses[j] = vc.points[j].normalImpulse;
+            impulse.tangentImpulses[j] = vc.points[j].tangentImpulse;
+        }
+        listener->PostSolve(contacts[vc.contactIndex], &impulse);
+    }
+}
+
+void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRange& island, Profile* profile) {
+    WorldScratch& s = *world->m_scratch;
+    Body** bodies = s.bodies.data() + island.bodyBegin;
+    SolverBody* states = s.states.data(); // indexed by global slot
+    Contact** contacts = s.contacts.data() + island.contactBegin;
+    ContactVelocityConstraint* vcs = s.velocityConstraints.data() + island.contactBegin;
+    ContactPositionConstraint* pcs = s.positionConstraints.data() + island.contactBegin;
+    Joint** joints = s.joints.data() + island.jointBegin;
+    const int32_t bodyCount = island.bodyCount;
+    const int32_t contactCount = island.contactCount;
+    const int32_t jointCount = island.jointCount;
+    const float h = step.dt;
+    const Vec2 gravity = world->m_gravity;
+
+    Timer timer;
+
+    // Integrate velocities: gravity, forces and damping (semi-implicit Euler, Section 6.5.4).
+    for (int32_t i = 0; i < bodyCount; ++i) {
+        Body* b = bodies[i];
+        Vec2 v = b->m_linearVelocity;
+        float w = b->m_angularVelocity;
+        b->m_sweep.c0 = b->m_sweep.c;
+        b->m_sweep.a0 = b->m_sweep.a;
+        if (b->m_type == dynamicBody) {
+            v += h * b->m_invMass * (b->m_gravityScale * b->m_mass * gravity + b->m_force);
+            w += h * b->m_invI * b->m_torque;
+            // Damping as the Pade approximation 1 / (1 + h c) of exp(-h c): stable for any step.
+            v *= 1.0f / (1.0f + h * b->m_linearDamping);
+            w *= 1.0f / (1.0f + h * b->m_angularDamping);
+        }
+        SolverBody& state = states[island.bodyBegin + i];
+        state = MakeSolverBody(b, v, w);
+        state.invMass = b->m_invMass;
+        state.invI = b->m_invI;
+    }
+
+    const SolverData data{step, states};
+
+    InitializeContactConstraints(step, contacts, contactCount, states, vcs, pcs);
+    if (step.warmStarting) WarmStartContacts(states, vcs, contactCount);
+    for (int32_t i = 0; i < jointCount; ++i) {
+        joints[i]->InitVelocityConstraints(data);
+        if (step.warmStarting) joints[i]->WarmStart(data);
+    }
+    profile->solveInit += timer.GetMilliseconds();
+
+    // The velocity phase: sequential impulses.
+    timer.Reset();
+    for (int32_t it = 0; it < step.velocityIterations; ++it) {
+        for (int32_t i = 0; i < jointCount; ++i)
+            joints[i]->SolveVelocityConstraints(data);
+        SolveContactVelocities(states, vcs, contactCount);
+    }
+    StoreContactImpulses(vcs, contactCount, contacts);
+    profile->solveVelocity += timer.GetMilliseconds();
+
+    // Integrate positions, capping the motion per step for numerical safety.
+    for (int32_t i = 0; i < bodyCount; ++i) {
+        SolverBody& state = states[island.bodyBegin + i];
+        Vec2 v = state.v;
+        float w = state.w;
+        const Vec2 translation = h * v;
+        if (Dot(translation, translation) > maxTranslationSquared) v *= maxTranslation / translation.Length();
+        const float rotation = h * w;
+        if (rotation * rotation > maxRotationSquared) w *= maxRotation / Abs(rotation);
+        state.c += h * v;
+        state.a += h * w;
+        state.v = v;
+        state.w = w;
+    }
+
+    // The position phase: non-linear Gauss-Seidel, stopping as soon as the overlap is within tolerance.
+    timer.Reset();
+    bool positionSolved = false;
+    for (int32_t it = 0; it < step.positionIterations; ++it) {
+        const bool contactsOkay = SolveContactPositions(states, pcs, contactCount);
+        bool jointsOkay = true;
+        for (int32_t i = 0; i < jointCount; ++i)
+            jointsOkay = joints[i]->SolvePositionConstraints(data) && jointsOkay;
+        if (contactsOkay && jointsOkay) {
+            positionSolved = true;
+            break;
+        }
+    }
+    profile->solvePosition += timer.GetMilliseconds();
+
+    // Back to the bodies.
+    for (int32_t i = 0; i < bodyCount; ++i) {
+        Body* b = bodies[i];
+        if (b->m_type == staticBody) continue;
+        const SolverBody& state = states[island.bodyBegin + i];
+        b->m_sweep.c = state.c;
+        b->m_sweep.a = state.a;
+        b->m_linearVelocity = state.v;
+        b->m_angularVelocity = state.w;
+        b->SynchronizeTransform();
+    }
+
+    Report(world->m_contactManager.m_contactListener, contacts, vcs, contactCount);
+
+    // Sleep: the island sleeps when every body in it has rested for timeToSleep.
+    if (world->m_allowSleep) {
+        float minSleepTime = 3.4e38f;
+        constexpr float linTolSqr = linearSleepTolerance * linearSleepTolerance;
+        constexpr float angTolSqr = angularSleepTolerance * angularSleepTolerance;
+        for (int32_t i = 0; i < bodyCount; ++i) {
+            Body* b = bodies[i];
+            if (b->m_type == staticBody) continue;
+            if ((b->m_flags & Body::e_autoSleepFlag) == 0 || b->m_angularVelocity * b->m_angularVelocity > angTolSqr ||
+                Dot(b->m_linearVelocity, b->m_linearVelocity) > linTolSqr) {
+                b->m_sleepTime = 0.0f;
+                minSleepTime = 0.0f;
+            } else {
+                b->m_sleepTime += h;
+                minSleepTime = Min(minSleepTime, b->m_sleepTime);
+            }
+        }
+        if (minSleepTime >= timeToSleep && positionSolved) {
+            for (int32_t i = 0; i < bodyCount; ++i)
+                bodies[i]->SetAwake(false);
+        }
+    }
+}
+
+void World::Solve(const TimeStep& step) {
+    WorldSolver::BuildIslands(this);
+    WorldScratch& s = *m_scratch;
+    for (const IslandRange& island : s.islands)
+        WorldSolver::SolveIsland(this, step, island, &m_profile);
+
+    // Move the broad-phase proxies of the bodies that moved, then look for new pairs.
+    Timer timer;
+    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
+        if ((b->m_flags & Body::e_islandFlag) == 0) continue;
+        if (b->GetType() == staticBody) continue;
+        b->SynchronizeFixtures();
+    }
+    m_contactManager.FindNewContacts();
+    m_profile.broadphase += timer.GetMilliseconds();
+}
+
+} // namespace tumble
