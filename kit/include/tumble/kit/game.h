@@ -1,0 +1,74 @@
+// How a game hands the kit its callbacks (the raylib-style lifecycle: create, then per tick keys and update,
+// per displayed frame draw, and a summary at exit), and the frame loop that runs it with the shared command
+// line (command_line.h). Game code is the Object World: it talks to the physics and to the kit's sound
+// manager and timer, and draws only through the RenderWorld it is handed.
+#pragma once
+
+#include <tumble/kit/json.h>
+#include <tumble/kit/keys.h>
+#include <tumble/kit/options.h>
+#include <tumble/kit/random.h>
+#include <tumble/kit/render_world.h>
+#include <tumble/kit/settings.h>
+#include <tumble/kit/sound.h>
+#include <tumble/kit/timer.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace tumble::kit {
+
+/// What the kit gives a game.
+struct Context {
+    const GameSettings& settings;
+    const Options& options;
+    SoundManager& sound;
+    Timer& timer;
+    Random& random;
+    std::uint32_t seed = 1; ///< the --seed, for models that keep their own generator
+    bool headless = false;
+    /// Asks the frame loop to stop after this tick.
+    std::function<void()> quit;
+    /// Shows or hides the window (the launcher hides itself while a game runs); no-op when headless.
+    std::function<void(bool)> showWindow;
+};
+
+class Game {
+  public:
+    virtual ~Game() = default;
+    /// A key press (auto-repeat included), delivered before the tick's Update. ESC also quits.
+    virtual void KeyPressed(Key key) { (void)key; }
+    /// One fixed 1/60 s tick of the game's rules.
+    virtual void Update() = 0;
+    /// Draws the current state; no game rules here.
+    virtual void Draw(RenderWorld& render) = 0;
+    /// The state's name for the summary ("initial", "won", ...).
+    virtual std::string State() const = 0;
+    /// Adds the game's own fields to the summary object.
+    virtual void Summary(Json& summary) const { (void)summary; }
+};
+
+/// A program built on the kit.
+struct GameInfo {
+    std::string program;      ///< "pool": the summary's "game", messages, the settings file's name
+    std::string settingsFile; ///< the settings.xml used when --settings is not given
+    std::vector<OptionSpec> options;
+    /// Makes the game once settings, options and sounds are ready.
+    std::function<std::unique_ptr<Game>(Context&)> create;
+    int defaultHeadlessTicks = 600; ///< ticks of a headless run without --ticks
+    std::string demoKeys;           ///< the key script used when a run falls back to headless without --keys
+};
+
+/// Runs the game with argv's command line; returns the exit code (0, or 2 for bad arguments or settings).
+int RunGame(int argc, const char* const* argv, const GameInfo& info);
+
+/// The settings file next to the executable (`<exe dir>/settings/<program>.xml`) if it exists, else
+/// `fallback`.
+std::string FindSettingsFile(const std::string& program, const std::string& fallback);
+
+/// Directory holding the running executable.
+std::string ExecutableDirectory();
+
+} // namespace tumble::kit

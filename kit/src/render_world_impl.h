@@ -1,0 +1,51 @@
+// The SDL side of the Render World, seen by the frame loop only (kit-private).
+#pragma once
+
+#include "font.h"
+
+#include <tumble/kit/render_world.h>
+
+#include <SDL.h>
+
+#include <map>
+#include <string>
+
+namespace tumble::kit {
+
+struct RenderWorld::Impl {
+    struct Sprite {
+        SDL_Texture* texture = nullptr;
+        int width = 0;
+        int height = 0;
+    };
+
+    SDL_Window* window = nullptr;
+    SDL_Renderer* renderer = nullptr;
+    SDL_Surface* surface = nullptr; // the headless target
+    int width = 0;
+    int height = 0;
+    std::map<std::string, Sprite, std::less<>> sprites;
+    std::string background;
+    Color clear{20, 20, 24, 255};
+    Font regular;
+    Font bold;
+
+    ~Impl();
+    /// A window (title, size) or, when `headless`, an offscreen surface with the software renderer.
+    bool Create(const std::string& title, int w, int h, bool headless, std::string& error);
+    /// Loads the fonts; a missing font is a warning (text is then not drawn), not an error.
+    void LoadFonts();
+    /// Clears and draws the background.
+    void BeginFrame();
+    /// Shows the frame (window only).
+    void Present();
+    void Destroy();
+
+    /// Render World y-up to screen y-down.
+    float ScreenY(float y) const { return static_cast<float>(height) - y; }
+    void DrawSprite(std::string_view name, float x, float screenY, float angle, float xscale, float yscale,
+                    float alpha);
+    void Geometry(const SDL_Vertex* vertices, int count);
+};
+
+} // namespace tumble::kit

@@ -1,0 +1,187 @@
+// The frame loop run headless in-process with a tiny game: scripted keys, ticks, screenshots with the
+// y-up Render World, the summary, sounds, and exit code 2 for every kind of bad input.
+#include <tumble/kit.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace tumble::kit;
+
+namespace {
+
+class Dot : public Game {
+  public:
+    explicit Dot(Context& context) : context_(context) {}
+    void KeyPressed(Key key) override {
+        keys_ += KeyName(key) + "@" + std::to_string(context_.timer.Ticks()) + " ";
+        if (key == Key::Space) context_.sound.Play("boing");
+        if (key == Key::Right) x_ += 10.0f;
+    }
+    void Update() override { ++updates_; }
+    void Draw(RenderWorld& render) override {
+        render.Draw("dot", {x_, 20.0f}); // Render World: 20 px above the bottom
+        render.DrawTextTop("Hi", {2.0f, 2.0f});
+    }
+    std::string State() const override { return updates_ > 5 ? "running" : "starting"; }
+    void Summary(Json& summary) const override {
+        summary.Set("keys", keys_);
+        summary.Set("random", static_cast<int>(context_.random.Next() % 1000));
+        summary.Set("option", context_.options.GetInt("level"));
+    }
+
+  private:
+    Context& context_;
+    std::string keys_;
+    float x_ = 40.0f;
+    int updates_ = 0;
+};
+
+std::string Temp(const std::string& name) {
+    return ::testing::TempDir() + "kit_run_" + name;
+}
+
+std::string WriteSettings(const std::string& text) {
+    const std::string file = Temp("settings.xml");
+    std::ofstream(file) << text;
+    return file;
+}
+
+const char* goodSettings = R"(<settings>
+  <game name="Dot" width="200" height="100"/>
+  <sprites><sprite name="dot" art="disc" size="10" color="#ff0000"/><sprite name="bg" art="panel" width="200" height="100"/></sprites>
+  <sounds><sound name="boing" copies="2"/></sounds>
+</settings>)";
+
+GameInfo Info(const std::string& settings) {
+    GameInfo info;
+    info.program = "dot";
+    info.settingsFile = settings;
+    info.options = {{"level", OptionSpec::Kind::Int, "1", 1, 9, {}, "level"}};
+    info.create = [](Context& c) { return std::make_unique<Dot>(c); };
+    return info;
+}
+
+int RunDot(const GameInfo& info, std::vector<std::string> args) {
+    std::vector<const char*> argv{"dot"};
+    for (const std::string& a : args)
+        argv.push_back(a.c_str());
+    return RunGame(static_cast<int>(argv.size()), argv.data(), info);
+}
+
+std::string Read(const std::string& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+TEST(RunGame, HeadlessRunWithKeysScreenshotAndSummary) {
+    const GameInfo info = Info(WriteSettings(goodSettings));
+    const std::string shot = Temp("shot.png"), summary = Temp("summary.json");
+    ASSERT_EQ(RunDot(info, {"--headless", "--ticks", "30", "--keys", "3:space,4:space,10-11:right", "--screenshot",
+                            "12:" + shot, "--summary", summary, "--seed", "7", "--set", "level=3"}),
+              0);
+    const std::string json = Read(summary);
+    EXPECT_NE(json.find("\"game\": \"dot\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"ticks\": 30"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"state\": \"running\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"sounds\": {\"boing\": 2}"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"keys\": \"space@3 space@4 right@10 right@11 \""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"option\": 3"), std::string::npos) << json;
+
+    Canvas picture;
+    ASSERT_TRUE(ReadPng(shot, picture));
+    ASSERT_EQ(picture.Width(), 200);
+    ASSERT_EQ(picture.Height(), 100);
+    // The dot moved right twice (x 60) and sits 20 px above the bottom: screen row 80.
+    const Color centre = picture.Get(60, 80);
+    EXPECT_GT(centre.r, 200);
+    EXPECT_LT(centre.g, 60);
+    const Color above = picture.Get(60, 20);
+    EXPECT_LT(above.r, 150) << "y is up: nothing red near the top";
+
+    // Same arguments, same results.
+    const std::string json1 = json;
+    ASSERT_EQ(RunDot(info, {"--headless", "--ticks", "30", "--keys", "3:space,4:space,10-11:right", "--screenshot",
+                            "12:" + shot, "--summary", summary, "--seed", "7", "--set", "level=3"}),
+              0);
+    EXPECT_EQ(Read(summary), json1);
+}
+
+TEST(RunGame, EscapeEndsTheRun) {
+    const GameInfo info = Info(WriteSettings(goodSettings));
+    const std::string summary = Temp("esc.json");
+    ASSERT_EQ(RunDot(info, {"--headless", "--ticks", "100", "--keys", "9:escape", "--summary", summary}), 0);
+    EXPECT_NE(Read(summary).find("\"ticks\": 10"), std::string::npos) << Read(summary);
+}
+
+TEST(RunGame, BadInputExitsWithTwo) {
+    const GameInfo info = Info(WriteSettings(goodSettings));
+    EXPECT_EQ(RunDot(info, {"--headless", "--bogus"}), 2);
+    EXPECT_EQ(RunDot(info, {"--headless", "--keys", "1:hyperspace"}), 2);
+    EXPECT_EQ(RunDot(info, {"--headless", "--set", "level=12"}), 2);
+    EXPECT_EQ(RunDot(info, {"--headless", "--set", "speed=1"}), 2);
+    EXPECT_EQ(RunDot(info, {"--headless", "--ticks", "10", "--screenshot", "10:" + Temp("late.png")}), 2);
+    EXPECT_EQ(RunDot(info, {"--headless", "--settings", "/nonexistent/settings.xml"}), 2);
+    const GameInfo malformed = Info(WriteSettings("<settings><game name='x'"));
+    EXPECT_EQ(RunDot(malformed, {"--headless", "--ticks", "1"}), 2);
+    const GameInfo noPainter =
+        Info(WriteSettings("<settings><game/><sprites><sprite name='x' art='nope'/></sprites></settings>"));
+    EXPECT_EQ(RunDot(noPainter, {"--headless", "--ticks", "1"}), 2);
+    const GameInfo noVoice =
+        Info(WriteSettings("<settings><game/><sounds><sound name='x' synth='kazoo'/></sounds></settings>"));
+    EXPECT_EQ(RunDot(noVoice, {"--headless", "--ticks", "1"}), 2);
+}
+
+TEST(Art, EveryPainterPaintsSomething) {
+    for (const std::string& name : PainterNames()) {
+        Canvas c;
+        ASSERT_TRUE(Paint(name, {}, c)) << name;
+        ASSERT_GT(c.Width(), 0) << name;
+        int opaque = 0;
+        for (const Color& p : c.Pixels())
+            opaque += p.a > 200;
+        EXPECT_GT(opaque, c.Width() * c.Height() / 20) << name;
+    }
+    Canvas none;
+    EXPECT_FALSE(Paint("no such painter", {}, none));
+}
+
+TEST(Art, PoolTableHasClothCushionsWoodAndPockets) {
+    Canvas t;
+    ASSERT_TRUE(Paint("pooltable", {}, t));
+    ASSERT_EQ(t.Width(), 1024);
+    ASSERT_EQ(t.Height(), 531);
+    const Color cloth = t.Get(512, 265);
+    EXPECT_GT(cloth.g, cloth.r + 40) << "green cloth in the middle";
+    const Color wood = t.Get(300, 20);
+    EXPECT_GT(wood.r, wood.g) << "wood on the rails";
+    EXPECT_GT(wood.r, wood.b + 30);
+    for (auto [x, y] : {std::pair{58, 50}, {966, 50}, {58, 481}, {966, 481}, {512, 40}, {512, 491}}) {
+        const Color hole = t.Get(x, y);
+        EXPECT_LT(hole.r + hole.g + hole.b, 120) << "a dark pocket at " << x << "," << y;
+    }
+}
+
+TEST(Canvas, ColoursAndBlending) {
+    Color c;
+    EXPECT_TRUE(ParseColor("#10ff80", c));
+    EXPECT_EQ(c.r, 0x10);
+    EXPECT_EQ(c.g, 0xff);
+    EXPECT_EQ(c.a, 255);
+    EXPECT_FALSE(ParseColor("10ff80", c));
+    EXPECT_FALSE(ParseColor("#10gf80", c));
+    Canvas k(4, 4);
+    k.Fill({0, 0, 255, 255});
+    k.Blend(1, 1, {255, 0, 0, 255}, 0.5f);
+    EXPECT_NEAR(k.Get(1, 1).r, 128, 1);
+    EXPECT_NEAR(k.Get(1, 1).b, 128, 1);
+    EXPECT_EQ(k.Get(1, 1).a, 255);
+    k.FillCircle(2.0f, 2.0f, 1.5f, {0, 255, 0, 255});
+    EXPECT_EQ(k.Get(2, 2).g, 255);
+}
