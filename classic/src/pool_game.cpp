@@ -118,7 +118,10 @@ AimPrediction PoolGame::PredictShot(float angle, int maxTicks) const {
             prediction.cueContact = c.positionA;
             prediction.eightContact = c.positionB;
             Vec2 direction = c.velocityB;
-            if (direction.Normalize() == 0.0f) direction = c.positionB - c.positionA, direction.Normalize();
+            if (direction.Normalize() == 0.0f) {
+                direction = c.positionB - c.positionA; // no velocity to read: use the line of centres
+                direction.Normalize();
+            }
             prediction.eightDirection = direction;
             return prediction;
         }

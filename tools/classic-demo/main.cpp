@@ -41,6 +41,7 @@ void RunToy() {
 }
 
 void RunPool() {
+    // (Woodie's rest error above is over his bones and bracers; his 12 soft springs give by design.)
     PoolGame game;
     const AimPrediction aim = game.PredictShot();
     game.Shoot();
@@ -59,7 +60,7 @@ void RunPool() {
         std::printf("  aim assist: contact with the cue ball at (%.1f, %.1f), eight ball leaves along (%.2f, %.2f)\n",
                     static_cast<double>(aim.cueContact.x), static_cast<double>(aim.cueContact.y),
                     static_cast<double>(aim.eightDirection.x), static_cast<double>(aim.eightDirection.y));
-    std::printf("  after %d ticks (%.1f s): state %s, %d click, %d thumps, %d pocketed\n", game.Tick(),
+    std::printf("  after %d ticks (%.1f s): state %s, %d clicks, %d thumps, %d pocketed\n", game.Tick(),
                 static_cast<double>(game.Tick()) / 60.0, states[static_cast<int>(game.State())], clicks, thumps,
                 pockets);
     for (int i = 0; i < 2; ++i) {
