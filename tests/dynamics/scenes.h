@@ -100,8 +100,8 @@ inline std::vector<Body*> VerticalStack(World* world, int32_t count, float halfS
 }
 
 /// The book's Appendix C experiment: a book (a 0.2 x 0.05 m-ish box) tilted and dropped on its corner.
-inline Body* TiltedBook(World* world, float height = 1.0f, float angle = 0.3f) {
-    return Box(world, Vec2(0.0f, height), 0.3f, 0.05f, angle, 1.0f, 0.6f, 0.0f);
+inline Body* TiltedBook(World* world, float height = 1.0f, float angle = 0.3f, float restitution = 0.0f) {
+    return Box(world, Vec2(0.0f, height), 0.3f, 0.05f, angle, 1.0f, 0.6f, restitution);
 }
 
 /// A tiny deterministic random number generator (no global state), uniform in [lo, hi).

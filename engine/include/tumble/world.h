@@ -7,7 +7,9 @@
 
 #include "tumble/block_allocator.h"
 #include "tumble/body.h"
+#include "tumble/contact.h"
 #include "tumble/contact_manager.h"
+#include "tumble/fixture.h"
 #include "tumble/joint.h"
 #include "tumble/math.h"
 #include "tumble/time_step.h"
