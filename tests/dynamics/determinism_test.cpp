@@ -1,0 +1,67 @@
+// Determinism (beyond the book): the same scene gives bit-identical hashes run after run, with no hidden global
+// state shared between worlds.
+#include <gtest/gtest.h>
+
+#include "scenes.h"
+
+namespace tumble {
+namespace {
+
+World* BuildScene(World* world) {
+    scenes::Ground(world);
+    scenes::Pyramid(world, 6);
+    scenes::RandomScene(world, 42, 40, 6.0f);
+    Body* bullet = scenes::Ball(world, Vec2(-20.0f, 3.0f), 0.1f, 5.0f);
+    bullet->SetBullet(true);
+    bullet->SetLinearVelocity(Vec2(80.0f, 0.0f));
+    return world;
+}
+
+uint64_t RunScene(int32_t steps) {
+    World world(Vec2(0.0f, -10.0f));
+    BuildScene(&world);
+    scenes::Run(&world, steps);
+    return world.Hash();
+}
+
+TEST(Determinism, SameSceneSameHashAfter1000Steps) {
+    const uint64_t a = RunScene(1000);
+    const uint64_t b = RunScene(1000);
+    EXPECT_EQ(a, b);
+}
+
+TEST(Determinism, AnotherWorldInBetweenChangesNothing) {
+    const uint64_t a = RunScene(1000);
+    {
+        World other(Vec2(0.0f, -3.0f));
+        scenes::Ground(&other);
+        scenes::RandomScene(&other, 9, 60, 5.0f);
+        scenes::Run(&other, 200);
+    }
+    // Interleaved with a third world stepping at the same time.
+    World world(Vec2(0.0f, -10.0f));
+    BuildScene(&world);
+    World noise(Vec2(1.0f, -10.0f));
+    scenes::Ground(&noise);
+    scenes::VerticalStack(&noise, 5);
+    for (int32_t i = 0; i < 1000; ++i) {
+        scenes::Run(&world, 1);
+        scenes::Run(&noise, 1);
+    }
+    EXPECT_EQ(world.Hash(), a);
+}
+
+TEST(Determinism, HashSeesAnyChange) {
+    World a(Vec2(0.0f, -10.0f));
+    World b(Vec2(0.0f, -10.0f));
+    BuildScene(&a);
+    BuildScene(&b);
+    scenes::Run(&a, 10);
+    scenes::Run(&b, 10);
+    ASSERT_EQ(a.Hash(), b.Hash());
+    b.GetBodyList()->ApplyLinearImpulseToCenter(Vec2(1e-3f, 0.0f));
+    EXPECT_NE(a.Hash(), b.Hash());
+}
+
+} // namespace
+} // namespace tumble
