@@ -3,17 +3,23 @@
 
 // Common
 #include "tumble/aabb.h"
+#include "tumble/block_allocator.h"
+#include "tumble/draw.h"
 #include "tumble/error.h"
 #include "tumble/growable_stack.h"
 #include "tumble/math.h"
 #include "tumble/settings.h"
+#include "tumble/stack_allocator.h"
 #include "tumble/sweep.h"
+#include "tumble/timer.h"
 
 // Collision
+#include "tumble/broad_phase.h"
 #include "tumble/chain_shape.h"
 #include "tumble/circle_shape.h"
 #include "tumble/collision.h"
 #include "tumble/distance.h"
+#include "tumble/dynamic_tree.h"
 #include "tumble/edge_shape.h"
 #include "tumble/polygon_shape.h"
 #include "tumble/shape.h"
