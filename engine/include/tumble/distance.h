@@ -98,9 +98,10 @@ struct ShapeCastOutput {
     int32_t iterations = 0; ///< iterations used
 };
 
-/// Sweeps B along translationB against A (conservative advancement on GJK, radii included). Returns true
-/// when they touch within the translation (lambda then tells where); false when they never touch or are
-/// already overlapping at the start (lambda 0, no normal) or the cast did not converge.
+/// Sweeps B along translationB against A (conservative advancement on GJK). Returns true when the surfaces
+/// (radii included) come within linearSlop / 4 of touching within the translation, with lambda, the normal
+/// and the point on A; lambda is 0 when the surfaces already overlap at the start. Returns false when they
+/// never touch within the translation, or when the cores already overlap (lambda 0, no normal).
 bool ShapeCast(ShapeCastOutput* output, const ShapeCastInput* input);
 
 } // namespace tumble

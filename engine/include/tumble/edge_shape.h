@@ -14,8 +14,9 @@ class EdgeShape : public Shape {
         m_radius = polygonRadius;
     }
 
-    /// Sets the segment (body coordinates, m) and clears the ghost vertices. A zero-length or non-finite
-    /// segment is reported and leaves the shape unchanged.
+    /// Sets the segment (body coordinates, m) and clears the ghost vertices. A zero-length segment (shorter
+    /// than 0.5 * linearSlop, the polygon weld distance) or a non-finite one is reported and leaves the shape
+    /// unchanged.
     void Set(const Vec2& v1, const Vec2& v2);
 
     Shape* Clone(BlockAllocator* allocator) const override;

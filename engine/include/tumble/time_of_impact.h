@@ -22,7 +22,7 @@ struct TOIInput {
 struct TOIOutput {
     enum State {
         e_unknown,    ///< not computed
-        e_failed,     ///< gave up after the iteration cap; t is the best safe time found
+        e_failed,     ///< gave up (iteration cap or numerical trouble); nothing touches before t
         e_overlapped, ///< already deeper than the target at the start; t = 0
         e_touching,   ///< reached the target separation at t
         e_separated   ///< never within the target separation before tMax; t = tMax
@@ -37,8 +37,10 @@ inline constexpr int32_t maxTOIIterations = 20;
 inline constexpr int32_t maxTOIRootIterations = 50;
 
 /// Finds the first time in [0, tMax] at which the shapes come within the target separation
-/// max(linearSlop, totalRadius - 3 * linearSlop) (within linearSlop / 4 of it). Handles rotation; allocates
-/// nothing; never loops forever (the iteration caps above, reported as e_failed).
+/// max(linearSlop, totalRadius - 3 * linearSlop) of their cores (to within linearSlop / 4). Local
+/// separating-axis root finding as in Box2D; when the sweeps rotate, a "never touch" verdict is only trusted
+/// after conservative advancement (bounded point speeds) confirms it, so a spinning shape cannot pass through
+/// the other unseen. Allocates nothing; never loops forever (the caps above; e_failed when reached).
 void TimeOfImpact(TOIOutput* output, const TOIInput* input);
 
 } // namespace tumble

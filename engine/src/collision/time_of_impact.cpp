@@ -160,6 +160,20 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
     const float target = Max(linearSlop, totalRadius - 3.0f * linearSlop);
     const float tolerance = 0.25f * linearSlop;
 
+    // A bound on how fast any point of B can approach any point of A (m per unit of t): relative
+    // translation plus each body's spin times its farthest vertex from the centre of mass. Used only when
+    // the sweeps rotate (see below).
+    float rotationRate = 0.0f;
+    {
+        float radiusA = 0.0f, radiusB = 0.0f;
+        for (int32_t i = 0; i < proxyA->m_count; ++i)
+            radiusA = Max(radiusA, Distance(proxyA->GetVertex(i), sweepA.localCenter));
+        for (int32_t i = 0; i < proxyB->m_count; ++i)
+            radiusB = Max(radiusB, Distance(proxyB->GetVertex(i), sweepB.localCenter));
+        rotationRate = Abs(sweepA.a - sweepA.a0) * radiusA + Abs(sweepB.a - sweepB.a0) * radiusB;
+    }
+    const float approachBound = ((sweepB.c - sweepB.c0) - (sweepA.c - sweepA.c0)).Length() + rotationRate;
+
     float t1 = 0.0f;
     SimplexCache cache;
     DistanceInput distanceInput;
@@ -200,8 +214,18 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
             float s2 = fcn.FindMinSeparation(&indexA, &indexB, t2);
 
             if (s2 > target + tolerance) {
-                // Separated along this axis all the way to tMax... or to t2 < tMax, which only happens after
-                // a push-back, and then t2 was a root of another deepest pair: safe to stop too.
+                // Separated along this axis at t2. Without rotation the separation along a fixed axis is
+                // linear in t, so it held all the way: the shapes never touch. With rotation the axis can
+                // turn with a body and a shape can pass through the other between t1 and t2 (a spinning
+                // stick); then only a conservative step is trusted: no point approaches faster than
+                // approachBound, so nothing touches before t1 + (distance - target) / approachBound.
+                if (rotationRate > 0.0f) {
+                    const float safe = t1 + (distanceOutput.distance - target) / approachBound;
+                    if (safe < tMax) {
+                        t1 = safe;
+                        break;
+                    }
+                }
                 output->state = TOIOutput::e_separated;
                 output->t = tMax;
                 done = true;
