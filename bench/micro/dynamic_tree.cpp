@@ -144,6 +144,9 @@ struct Counter {
     void AddPair(void*, void*) { ++hits; }
 };
 
+/// Steps run before timing the motion benchmarks.
+constexpr int warmUpSteps = 30;
+
 const Scene& SharedScene(int n) {
     // One scene per size, built once; benchmarks that move boxes copy it.
     static Scene s1k(1000), s10k(10000), s100k(100000);
@@ -187,14 +190,20 @@ void BM_Move(benchmark::State& state) {
     std::vector<int32_t> ids;
     Fill<E>(tree, scene, ids);
     int64_t reinserted = 0;
-    for (auto _ : state) {
+    auto step = [&] {
         for (int i = 0; i < n; ++i) {
             float dx, dy;
             scene.Step(i, &dx, &dy);
             reinserted += tree.MoveProxy(ids[static_cast<std::size_t>(i)],
                                          E::ToAABB(scene.boxes[static_cast<std::size_t>(i)]), E::ToVec(dx, dy));
         }
-    }
+    };
+    // Warm up past the first steps (every fat box still unstretched) to the steady re-insertion rate.
+    for (int k = 0; k < warmUpSteps; ++k)
+        step();
+    reinserted = 0;
+    for (auto _ : state)
+        step();
     state.SetItemsProcessed(state.iterations() * n);
     state.counters["reinserted/step"] = static_cast<double>(reinserted) / static_cast<double>(state.iterations());
     state.counters["height"] = tree.GetHeight();
@@ -248,9 +257,7 @@ void BM_BroadPhaseStep(benchmark::State& state) {
     for (const Box& b : scene.boxes)
         ids.push_back(bp.CreateProxy(E::ToAABB(b), nullptr));
     Counter c;
-    bp.UpdatePairs(&c);
-    c.hits = 0;
-    for (auto _ : state) {
+    auto step = [&] {
         for (int i = 0; i < n; ++i) {
             float dx, dy;
             scene.Step(i, &dx, &dy);
@@ -258,7 +265,13 @@ void BM_BroadPhaseStep(benchmark::State& state) {
                          E::ToVec(dx, dy));
         }
         bp.UpdatePairs(&c);
-    }
+    };
+    bp.UpdatePairs(&c);
+    for (int k = 0; k < warmUpSteps; ++k)
+        step();
+    c.hits = 0;
+    for (auto _ : state)
+        step();
     state.SetItemsProcessed(state.iterations() * n);
     state.counters["newPairs/step"] = static_cast<double>(c.hits) / static_cast<double>(state.iterations());
 }
@@ -338,10 +351,24 @@ void BM_RebuildBottomUp(benchmark::State& state) {
 #endif
 
 BOTH(BM_Build);
-BOTH(BM_Move);
+// The motion benchmarks run a fixed number of steps, so both engines see exactly the same motion (the
+// re-insertion rate varies from step to step, and the per-step averages must compare like with like).
+#define MOTION_ONE(bm, E)                                                                                              \
+    BENCHMARK_TEMPLATE(bm, E)->Arg(1000)->Iterations(3000)->Unit(benchmark::kMicrosecond);                             \
+    BENCHMARK_TEMPLATE(bm, E)->Arg(10000)->Iterations(300)->Unit(benchmark::kMicrosecond);                             \
+    BENCHMARK_TEMPLATE(bm, E)->Arg(100000)->Iterations(30)->Unit(benchmark::kMicrosecond)
+#ifdef TUMBLE_BENCH_HAVE_BOX2D
+#define MOTION(bm)                                                                                                     \
+    MOTION_ONE(bm, TumbleTree);                                                                                        \
+    MOTION_ONE(bm, Box2DTree)
+#else
+#define MOTION(bm) MOTION_ONE(bm, TumbleTree)
+#endif
+
+MOTION(BM_Move);
 BOTH(BM_Query);
 BOTH(BM_RayCast);
-BOTH(BM_BroadPhaseStep);
+MOTION(BM_BroadPhaseStep);
 BOTH(BM_AllPairsTree);
 BENCHMARK(BM_AllPairsBruteForce)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_RebuildBottomUp, TumbleTree) TREE_SIZES;

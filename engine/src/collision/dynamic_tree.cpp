@@ -249,9 +249,18 @@ void DynamicTree::InsertLeaf(int32_t leaf) {
         const float inheritanceCost = 2.0f * (combinedArea - area);
 
         const TreeNode& n1 = nodes[child1];
+        const TreeNode& n2 = nodes[child2];
+        // The next level is one of these four: start loading it while the costs are computed.
+        if (!n1.IsLeaf()) {
+            __builtin_prefetch(&nodes[n1.child1]);
+            __builtin_prefetch(&nodes[n1.child2]);
+        }
+        if (!n2.IsLeaf()) {
+            __builtin_prefetch(&nodes[n2.child1]);
+            __builtin_prefetch(&nodes[n2.child2]);
+        }
         float cost1 = HalfPerimeterOfUnion(leafAABB, n1.aabb) + inheritanceCost;
         if (!n1.IsLeaf()) cost1 -= HalfPerimeter(n1.aabb);
-        const TreeNode& n2 = nodes[child2];
         float cost2 = HalfPerimeterOfUnion(leafAABB, n2.aabb) + inheritanceCost;
         if (!n2.IsLeaf()) cost2 -= HalfPerimeter(n2.aabb);
 
