@@ -106,8 +106,10 @@ void RenderWorld::Impl::DrawSprite(std::string_view name, float x, float screenY
                            static_cast<Uint8>(std::lround(255.0f * std::fmin(std::fmax(alpha, 0.0f), 1.0f))));
     // Counter-clockwise in y-up is clockwise-negative on SDL's y-down screen.
     const double degrees = -static_cast<double>(angle) * 180.0 / 3.14159265358979;
-    if (std::abs(degrees) < 1e-3 && flip == 0) {
-        SDL_RenderCopyF(renderer, s.texture, nullptr, &dst);
+    if (std::abs(degrees) < 1e-3 && flip == 0 && std::abs(xscale) == 1.0f && std::abs(yscale) == 1.0f) {
+        // Unturned and unscaled: whole pixels, so the software renderer blits with blending and no resampling.
+        SDL_Rect whole{static_cast<int>(std::lround(dst.x)), static_cast<int>(std::lround(dst.y)), s.width, s.height};
+        SDL_RenderCopy(renderer, s.texture, nullptr, &whole);
     } else {
         SDL_FPoint centre{0.5f * w, 0.5f * h};
         SDL_RenderCopyExF(renderer, s.texture, nullptr, &dst, degrees, &centre, static_cast<SDL_RendererFlip>(flip));

@@ -25,7 +25,7 @@ struct RenderWorld::Impl {
     int width = 0;
     int height = 0;
     std::map<std::string, Sprite, std::less<>> sprites;
-    std::string background;
+    std::string background = "background"; // the sprite of that name, if the settings have one
     Color clear{20, 20, 24, 255};
     Font regular;
     Font bold;

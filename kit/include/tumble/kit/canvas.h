@@ -29,7 +29,8 @@ static_assert(sizeof(Color) == 4, "a Canvas is written to PNG as bytes");
 class Canvas {
   public:
     Canvas() = default;
-    Canvas(int width, int height) : width_(width), height_(height), pixels_(static_cast<std::size_t>(width * height)) {}
+    Canvas(int width, int height)
+        : width_(width), height_(height), pixels_(static_cast<std::size_t>(width * height), Color{0, 0, 0, 0}) {}
 
     int Width() const { return width_; }
     int Height() const { return height_; }

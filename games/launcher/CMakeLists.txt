@@ -1,0 +1,1 @@
+# Launcher comes later in this file; placeholder so the games folder configures.
