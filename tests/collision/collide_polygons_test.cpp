@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "collision_test_helpers.h"
+#include "error_capture.h"
 #include "tumble/collision.h"
 #include "tumble/distance.h"
 #include "tumble/polygon_shape.h"
@@ -136,6 +137,19 @@ TEST(CollidePolygons, ContactIdsStayTheSameWhileABoxSlides) {
         EXPECT_EQ(m.points[1].id.key, first.points[1].id.key) << step;
     }
     EXPECT_NE(first.points[0].id.key, first.points[1].id.key);
+}
+
+TEST(CollidePolygons, APolygonWhoseSetFailedNeverTouches) {
+    tumble::testing::ErrorCapture capture;
+    PolygonShape empty;
+    const Vec2 collinear[] = {{0, 0}, {1, 0}, {2, 0}};
+    EXPECT_FALSE(empty.Set(collinear, 3));
+    const PolygonShape box = Box(1, 1);
+    Manifold m;
+    tumble::CollidePolygons(&m, &empty, XF(0, 0), &box, XF(0, 0));
+    EXPECT_EQ(m.pointCount, 0);
+    tumble::CollidePolygons(&m, &box, XF(0, 0), &empty, XF(0, 0));
+    EXPECT_EQ(m.pointCount, 0);
 }
 
 TEST(CollidePolygons, RandomPolygonsAgreeWithGJKOnWhetherTheyTouch) {

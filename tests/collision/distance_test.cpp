@@ -5,6 +5,7 @@
 #include <random>
 
 #include "collision_test_helpers.h"
+#include "error_capture.h"
 #include "tumble/circle_shape.h"
 #include "tumble/distance.h"
 #include "tumble/edge_shape.h"
@@ -131,6 +132,23 @@ TEST(Distance, RandomPolygonsMatchBruteForceAndTheCacheSpeedsUpTheNextCall) {
     }
     EXPECT_GT(separated, 150);
     EXPECT_LT(warmIterations, coldIterations);
+}
+
+TEST(Distance, ProxiesThatWereNeverSetDoNotCrash) {
+    tumble::testing::ErrorCapture capture;
+    DistanceInput input; // default proxies: no vertices
+    SimplexCache cache;
+    DistanceOutput out;
+    tumble::Distance(&out, &cache, &input);
+    EXPECT_EQ(out.distance, 0.0f);
+    PolygonShape empty; // Set never called
+    input.proxyA.Set(&empty, 0);
+    EXPECT_TRUE(capture.Saw("DistanceProxy::Set"));
+    EXPECT_EQ(input.proxyA.GetVertexCount(), 1) << "falls back to one point at the origin";
+    input.proxyB.Set(static_cast<const tumble::Shape*>(nullptr), 0);
+    EXPECT_EQ(capture.Count(), 2u);
+    tumble::Distance(&out, &cache, &input);
+    EXPECT_EQ(out.distance, 0.0f);
 }
 
 TEST(Distance, ProxyCopiesOfSmallShapesStayValid) {

@@ -53,6 +53,8 @@ struct Manifold {
     Type type = e_circles;
     int32_t pointCount = 0; ///< number of valid points
 };
+static_assert(sizeof(ManifoldPoint) == 20, "hot contact data: keep ManifoldPoint at 20 bytes");
+static_assert(sizeof(Manifold) == 64, "hot contact data: a manifold is one 64-byte cache line");
 
 /// A manifold in world coordinates, for the user and the solver.
 struct WorldManifold {

@@ -31,6 +31,7 @@ void CollideCircles(Manifold* manifold, const CircleShape* circleA, const Transf
 void CollidePolygonAndCircle(Manifold* manifold, const PolygonShape* polygonA, const Transform& xfA,
                              const CircleShape* circleB, const Transform& xfB) {
     manifold->pointCount = 0;
+    if (polygonA->m_count < 3) return; // a polygon whose Set failed has no geometry
     const Vec2 c = MulT(xfA, Mul(xfB, circleB->m_p));
     const float radius = polygonA->m_radius + circleB->m_radius;
     const int32_t count = polygonA->m_count;

@@ -119,6 +119,7 @@ struct ReferenceFace {
 void CollideEdgeAndPolygon(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA,
                            const PolygonShape* polygonB, const Transform& xfB) {
     manifold->pointCount = 0;
+    if (polygonB->m_count < 3) return; // a polygon whose Set failed has no geometry
     const Transform xf = MulT(xfA, xfB);
     const Vec2 centroidB = Mul(xf, polygonB->m_centroid);
 

@@ -76,6 +76,7 @@ void FindIncidentEdge(ClipVertex c[2], const PolygonShape* poly1, const Transfor
 void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
                      const Transform& xfB) {
     manifold->pointCount = 0;
+    if (polyA->m_count < 3 || polyB->m_count < 3) return; // a polygon whose Set failed has no geometry
     const float totalRadius = polyA->m_radius + polyB->m_radius;
 
     int32_t edgeA = 0;

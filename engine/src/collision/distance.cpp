@@ -292,6 +292,15 @@ void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* 
     const DistanceProxy& proxyB = input->proxyB;
     const Transform& xfA = input->transformA;
     const Transform& xfB = input->transformB;
+    if (proxyA.m_count < 1 || proxyB.m_count < 1) {
+        // A proxy that was never Set: nothing to measure. Report the origins, touching, rather than crash.
+        output->pointA = xfA.p;
+        output->pointB = xfB.p;
+        output->distance = 0.0f;
+        output->iterations = 0;
+        cache->count = 0;
+        return;
+    }
 
     Simplex simplex;
     simplex.ReadCache(cache, proxyA, xfA, proxyB, xfB);
