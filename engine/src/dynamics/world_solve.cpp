@@ -12,6 +12,11 @@ namespace tumble {
 
 namespace {
 
+template <typename T>
+void Reserve(std::vector<T>* v, std::size_t n) {
+    if (v->capacity() < n) v->reserve(Max(n, 2 * v->capacity()));
+}
+
 SolverBody MakeSolverBody(const Body* b, const Vec2& v, float w) {
     SolverBody s;
     s.v = v;
@@ -25,6 +30,20 @@ SolverBody MakeSolverBody(const Body* b, const Vec2& v, float w) {
 
 void WorldSolver::BuildIslands(World* world) {
     WorldScratch& s = *world->m_scratch;
+    // Reserve for the worst case of this world's counts (a static body is repeated at most once per contact or
+    // joint), growing geometrically: the buffers stop allocating once the world's counts stop growing, not
+    // only once the number of touching contacts has peaked.
+    const std::size_t maxContacts = static_cast<std::size_t>(world->m_contactManager.m_contactCount);
+    const std::size_t maxJoints = static_cast<std::size_t>(world->m_jointCount);
+    const std::size_t maxBodies = static_cast<std::size_t>(world->m_bodyCount) + maxContacts + maxJoints;
+    Reserve(&s.bodies, maxBodies);
+    Reserve(&s.states, maxBodies);
+    Reserve(&s.contacts, maxContacts);
+    Reserve(&s.velocityConstraints, maxContacts);
+    Reserve(&s.positionConstraints, maxContacts);
+    Reserve(&s.joints, maxJoints);
+    Reserve(&s.islands, static_cast<std::size_t>(world->m_bodyCount));
+    Reserve(&s.stack, maxBodies);
     s.bodies.clear();
     s.states.clear();
     s.contacts.clear();
