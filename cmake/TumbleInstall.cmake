@@ -11,5 +11,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TumbleConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/TumbleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/TumbleConfigVersion.cmake
     DESTINATION ${TUMBLE_CMAKE_DIR})
 
+file(RELATIVE_PATH TUMBLE_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(${CMAKE_CURRENT_LIST_DIR}/tumble.pc.in ${CMAKE_CURRENT_BINARY_DIR}/tumble.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tumble.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
