@@ -177,6 +177,54 @@ TEST(CollideEdgeAndPolygon, GhostVerticesWorkForEitherWindingAndATiltedBox) {
     EXPECT_GT(result.minNormalY, 0.999f);
 }
 
+// Collects the world normals of a box against every child of a chain.
+int ChainNormals(const ChainShape& chain, const PolygonShape& box, const Transform& xfB, Vec2* normals) {
+    int count = 0;
+    for (int i = 0; i < chain.GetChildCount(); ++i) {
+        EdgeShape edge;
+        chain.GetChildEdge(&edge, i);
+        Manifold m;
+        tumble::CollideEdgeAndPolygon(&m, &edge, XF(0, 0), &box, xfB);
+        if (m.pointCount == 0) continue;
+        WorldManifold wm;
+        wm.Initialize(&m, XF(0, 0), edge.m_radius, xfB, box.m_radius);
+        normals[count++] = wm.normal;
+    }
+    return count;
+}
+
+TEST(CollideEdgeAndPolygon, BoxPushedIntoTheCornerOfARoomTouchesBothWallsSquarely) {
+    // Inside a counter-clockwise loop every joint is concave: each wall keeps its own normal only.
+    const Vec2 room[] = {{-5, -5}, {5, -5}, {5, 5}, {-5, 5}};
+    ChainShape loop;
+    ASSERT_TRUE(loop.CreateLoop(room, 4));
+    const PolygonShape box = Box(0.5f, 0.5f);
+    Vec2 normals[4];
+    const int count = ChainNormals(loop, box, XF(-4.51f, -4.51f), normals);
+    ASSERT_EQ(count, 2);
+    for (int i = 0; i < count; ++i) {
+        EXPECT_NEAR(std::fabs(normals[i].x) + std::fabs(normals[i].y), 1.0f, 1e-5f) << "axis-aligned";
+        EXPECT_GT(normals[i].x + normals[i].y, 0.99f) << "pointing into the room";
+    }
+}
+
+TEST(CollideEdgeAndPolygon, BoxInAValleyTouchesBothSlopesWithTheirOwnNormals) {
+    // A V-shaped valley (front side up): the joint at the bottom is concave.
+    const Vec2 valley[] = {{4, 4}, {0, 0}, {-4, 4}};
+    ChainShape chain;
+    ASSERT_TRUE(chain.CreateChain(valley, 3));
+    const PolygonShape box = Box(0.5f, 0.5f);
+    // A diamond sitting in the V: its two lower faces lie on the slopes, 1 cm deep.
+    const float s2 = std::sqrt(2.0f);
+    Vec2 normals[2];
+    const int count = ChainNormals(chain, box, XF(0, 0.5f * s2 - 0.01f * s2, 0.25f * tumble::pi), normals);
+    ASSERT_EQ(count, 2);
+    for (int i = 0; i < count; ++i) {
+        EXPECT_NEAR(std::fabs(normals[i].x), 1.0f / s2, 1e-4f);
+        EXPECT_NEAR(normals[i].y, 1.0f / s2, 1e-4f);
+    }
+}
+
 TEST(CollideEdgeAndPolygon, ConvexCornerOfALoopStillCollides) {
     // A box loop (counter-clockwise, solid inside) hit on its corner from outside gets a contact.
     const Vec2 square[] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};

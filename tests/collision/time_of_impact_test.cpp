@@ -5,7 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include <limits>
+
 #include "collision_test_helpers.h"
+#include "error_capture.h"
 #include "tumble/circle_shape.h"
 #include "tumble/polygon_shape.h"
 #include "tumble/time_of_impact.h"
@@ -110,6 +113,26 @@ TEST(TimeOfImpact, MissesOverlapsAndTMax) {
     tumble::TimeOfImpact(&out, &input);
     EXPECT_EQ(out.state, TOIOutput::e_touching);
     EXPECT_EQ(out.t, 0.0f);
+}
+
+TEST(TimeOfImpact, NonFiniteSweepsAreReportedAndFailSafely) {
+    tumble::testing::ErrorCapture capture;
+    PolygonShape box;
+    box.SetAsBox(0.5f, 0.5f);
+    TOIInput input;
+    input.proxyA.Set(&box, 0);
+    input.proxyB.Set(&box, 0);
+    input.sweepA = Linear(Vec2(0, 0), Vec2(0, 0));
+    input.sweepB = Linear(Vec2(-5, 0), Vec2(std::numeric_limits<float>::quiet_NaN(), 0));
+    TOIOutput out;
+    tumble::TimeOfImpact(&out, &input);
+    EXPECT_EQ(out.state, TOIOutput::e_failed);
+    EXPECT_EQ(out.t, 0.0f);
+    input.sweepB = Linear(Vec2(-5, 0), Vec2(5, 0), 0.0f, std::numeric_limits<float>::infinity());
+    tumble::TimeOfImpact(&out, &input);
+    EXPECT_EQ(out.state, TOIOutput::e_failed);
+    EXPECT_EQ(capture.Count(), 2u);
+    EXPECT_TRUE(capture.Saw("TimeOfImpact"));
 }
 
 TEST(TimeOfImpact, SpinningSticksNeverTouchBeforeTheReportedTime) {

@@ -10,6 +10,8 @@
 // sits a little inside the skins so that the solver sees a contact, but never with the cores touching.
 #include "tumble/time_of_impact.h"
 
+#include "tumble/error.h"
+
 namespace tumble {
 
 namespace {
@@ -146,6 +148,16 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
     output->state = TOIOutput::e_unknown;
     output->t = input->tMax;
     output->iterations = 0;
+
+    const auto validSweep = [](const Sweep& s) {
+        return s.c0.IsValid() && s.c.IsValid() && IsValid(s.a0) && IsValid(s.a) && s.localCenter.IsValid();
+    };
+    if (!validSweep(input->sweepA) || !validSweep(input->sweepB) || !IsValid(input->tMax)) {
+        TUMBLE_ERROR("TimeOfImpact", "non-finite sweep or tMax (%g)", static_cast<double>(input->tMax));
+        output->state = TOIOutput::e_failed;
+        output->t = 0.0f;
+        return;
+    }
 
     const DistanceProxy* proxyA = &input->proxyA;
     const DistanceProxy* proxyB = &input->proxyB;
