@@ -9,8 +9,8 @@ namespace {
 
 World* BuildScene(World* world) {
     scenes::Ground(world);
-    scenes::Pyramid(world, 6);
-    scenes::RandomScene(world, 42, 40, 6.0f);
+    scenes::Pyramid(world, 4);
+    scenes::RandomScene(world, 42, 20, 5.0f);
     Body* bullet = scenes::Ball(world, Vec2(-20.0f, 3.0f), 0.1f, 5.0f);
     bullet->SetBullet(true);
     bullet->SetLinearVelocity(Vec2(80.0f, 0.0f));

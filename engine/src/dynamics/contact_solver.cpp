@@ -18,15 +18,6 @@ namespace {
 /// point is dropped.
 constexpr float maxConditionNumber = 1000.0f;
 
-/// Applies impulse P at arms rA, rB: -P to A, +P to B.
-inline void ApplyImpulse(SolverBody& a, SolverBody& b, float mA, float iA, float mB, float iB, const Vec2& rA,
-                         const Vec2& rB, const Vec2& P) {
-    a.v -= mA * P;
-    a.w -= iA * Cross(rA, P);
-    b.v += mB * P;
-    b.w += iB * Cross(rB, P);
-}
-
 /// The separation and contact point of manifold point `index` at the current positions (Section 6.5.5).
 struct PositionManifold {
     Vec2 normal;
@@ -189,20 +180,20 @@ void InitializeContactConstraints(const TimeStep& step, Contact* const* contacts
 
         for (int32_t j = 0; j < pointCount; ++j) {
             VelocityConstraintPoint& vcp = vc.points[j];
-            vcp.rA = worldManifold.points[j] - bA.c;
-            vcp.rB = worldManifold.points[j] - bB.c;
-            const float rnA = Cross(vcp.rA, vc.normal);
-            const float rnB = Cross(vcp.rB, vc.normal);
-            const float kNormal = mA + mB + iA * rnA * rnA + iB * rnB * rnB;
+            const Vec2 rA = worldManifold.points[j] - bA.c;
+            const Vec2 rB = worldManifold.points[j] - bB.c;
+            vcp.rnA = Cross(rA, vc.normal);
+            vcp.rnB = Cross(rB, vc.normal);
+            vcp.rtA = Cross(rA, tangent);
+            vcp.rtB = Cross(rB, tangent);
+            const float kNormal = mA + mB + iA * vcp.rnA * vcp.rnA + iB * vcp.rnB * vcp.rnB;
             vcp.normalMass = kNormal > 0.0f ? 1.0f / kNormal : 0.0f;
-            const float rtA = Cross(vcp.rA, tangent);
-            const float rtB = Cross(vcp.rB, tangent);
-            const float kTangent = mA + mB + iA * rtA * rtA + iB * rtB * rtB;
+            const float kTangent = mA + mB + iA * vcp.rtA * vcp.rtA + iB * vcp.rtB * vcp.rtB;
             vcp.tangentMass = kTangent > 0.0f ? 1.0f / kTangent : 0.0f;
             // Restitution: aim for -e times the approach speed, but only above the threshold, so that resting
             // contacts do not jitter.
             vcp.velocityBias = 0.0f;
-            const float vRel = Dot(vc.normal, bB.v + Cross(bB.w, vcp.rB) - bA.v - Cross(bA.w, vcp.rA));
+            const float vRel = Dot(vc.normal, bB.v - bA.v) + bB.w * vcp.rnB - bA.w * vcp.rnA;
             if (vRel < -velocityThreshold) vcp.velocityBias = -vc.restitution * vRel;
         }
 
@@ -210,8 +201,8 @@ void InitializeContactConstraints(const TimeStep& step, Contact* const* contacts
         if (pointCount == 2) {
             const VelocityConstraintPoint& p1 = vc.points[0];
             const VelocityConstraintPoint& p2 = vc.points[1];
-            const float rn1A = Cross(p1.rA, vc.normal), rn1B = Cross(p1.rB, vc.normal);
-            const float rn2A = Cross(p2.rA, vc.normal), rn2B = Cross(p2.rB, vc.normal);
+            const float rn1A = p1.rnA, rn1B = p1.rnB;
+            const float rn2A = p2.rnA, rn2B = p2.rnB;
             const float k11 = mA + mB + iA * rn1A * rn1A + iB * rn1B * rn1B;
             const float k22 = mA + mB + iA * rn2A * rn2A + iB * rn2B * rn2B;
             const float k12 = mA + mB + iA * rn1A * rn2A + iB * rn1B * rn2B;
@@ -232,11 +223,15 @@ void WarmStartContacts(SolverBody* bodies, const ContactVelocityConstraint* vcs,
         const ContactVelocityConstraint& vc = vcs[i];
         SolverBody& a = bodies[vc.indexA];
         SolverBody& b = bodies[vc.indexB];
-        const Vec2 tangent = Cross(vc.normal, 1.0f);
+        const Vec2 normal = vc.normal;
+        const Vec2 tangent = Cross(normal, 1.0f);
         for (int32_t j = 0; j < vc.pointCount; ++j) {
             const VelocityConstraintPoint& vcp = vc.points[j];
-            const Vec2 P = vcp.normalImpulse * vc.normal + vcp.tangentImpulse * tangent;
-            ApplyImpulse(a, b, vc.invMassA, vc.invIA, vc.invMassB, vc.invIB, vcp.rA, vcp.rB, P);
+            const Vec2 P = vcp.normalImpulse * normal + vcp.tangentImpulse * tangent;
+            a.v -= vc.invMassA * P;
+            a.w -= vc.invIA * (vcp.normalImpulse * vcp.rnA + vcp.tangentImpulse * vcp.rtA);
+            b.v += vc.invMassB * P;
+            b.w += vc.invIB * (vcp.normalImpulse * vcp.rnB + vcp.tangentImpulse * vcp.rtB);
         }
     }
 }
@@ -256,8 +251,8 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
         // Friction first: non-penetration matters more, so it gets the last word.
         for (int32_t j = 0; j < pointCount; ++j) {
             VelocityConstraintPoint& vcp = vc.points[j];
-            const Vec2 dv = vB + Cross(wB, vcp.rB) - vA - Cross(wA, vcp.rA);
-            const float vt = Dot(dv, tangent) - vc.tangentSpeed;
+            // The relative velocity of the contact point along the tangent.
+            const float vt = Dot(vB - vA, tangent) + wB * vcp.rtB - wA * vcp.rtA - vc.tangentSpeed;
             float lambda = vcp.tangentMass * (-vt);
             // Coulomb's law: the friction impulse is bounded by mu times the normal impulse.
             const float maxFriction = vc.friction * vcp.normalImpulse;
@@ -266,15 +261,14 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
             vcp.tangentImpulse = newImpulse;
             const Vec2 P = lambda * tangent;
             vA -= mA * P;
-            wA -= iA * Cross(vcp.rA, P);
+            wA -= iA * lambda * vcp.rtA;
             vB += mB * P;
-            wB += iB * Cross(vcp.rB, P);
+            wB += iB * lambda * vcp.rtB;
         }
 
         if (pointCount == 1) {
             VelocityConstraintPoint& vcp = vc.points[0];
-            const Vec2 dv = vB + Cross(wB, vcp.rB) - vA - Cross(wA, vcp.rA);
-            const float vn = Dot(dv, normal);
+            const float vn = Dot(vB - vA, normal) + wB * vcp.rnB - wA * vcp.rnA;
             float lambda = -vcp.normalMass * (vn - vcp.velocityBias);
             // Clamp the accumulated impulse, not the increment (Section 6.5.4): contacts push, never pull.
             const float newImpulse = Max(vcp.normalImpulse + lambda, 0.0f);
@@ -282,9 +276,9 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
             vcp.normalImpulse = newImpulse;
             const Vec2 P = lambda * normal;
             vA -= mA * P;
-            wA -= iA * Cross(vcp.rA, P);
+            wA -= iA * lambda * vcp.rnA;
             vB += mB * P;
-            wB += iB * Cross(vcp.rB, P);
+            wB += iB * lambda * vcp.rnB;
         } else {
             // The block solver: solve both normal impulses together as the linear complementarity problem
             //   vn = K x + b,  x >= 0,  vn >= 0,  x_i vn_i = 0,
@@ -293,9 +287,10 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
             VelocityConstraintPoint& cp1 = vc.points[0];
             VelocityConstraintPoint& cp2 = vc.points[1];
             const Vec2 a(cp1.normalImpulse, cp2.normalImpulse);
-            const Vec2 dv1 = vB + Cross(wB, cp1.rB) - vA - Cross(wA, cp1.rA);
-            const Vec2 dv2 = vB + Cross(wB, cp2.rB) - vA - Cross(wA, cp2.rA);
-            Vec2 b(Dot(dv1, normal) - cp1.velocityBias, Dot(dv2, normal) - cp2.velocityBias);
+            const float dvn = Dot(vB - vA, normal);
+            const float vn1 = dvn + wB * cp1.rnB - wA * cp1.rnA;
+            const float vn2 = dvn + wB * cp2.rnB - wA * cp2.rnA;
+            Vec2 b(vn1 - cp1.velocityBias, vn2 - cp2.velocityBias);
             b -= Mul(vc.K, a);
 
             Vec2 x;
@@ -306,14 +301,14 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
             // Case 2: point 1 active, point 2 separating.
             if (!solved) {
                 x.Set(-cp1.normalMass * b.x, 0.0f);
-                const float vn2 = vc.K.ex.y * x.x + b.y;
-                if (x.x >= 0.0f && vn2 >= 0.0f) solved = true;
+                const float vn2x = vc.K.ex.y * x.x + b.y;
+                if (x.x >= 0.0f && vn2x >= 0.0f) solved = true;
             }
             // Case 3: point 2 active, point 1 separating.
             if (!solved) {
                 x.Set(0.0f, -cp2.normalMass * b.y);
-                const float vn1 = vc.K.ey.x * x.y + b.x;
-                if (x.y >= 0.0f && vn1 >= 0.0f) solved = true;
+                const float vn1x = vc.K.ey.x * x.y + b.x;
+                if (x.y >= 0.0f && vn1x >= 0.0f) solved = true;
             }
             // Case 4: both separating.
             if (!solved) {
@@ -323,12 +318,11 @@ void SolveContactVelocities(SolverBody* bodies, ContactVelocityConstraint* vcs, 
             // If no case holds (rounding), keep the old impulses: applying nothing is safe.
             if (solved) {
                 const Vec2 d = x - a;
-                const Vec2 P1 = d.x * normal;
-                const Vec2 P2 = d.y * normal;
-                vA -= mA * (P1 + P2);
-                wA -= iA * (Cross(cp1.rA, P1) + Cross(cp2.rA, P2));
-                vB += mB * (P1 + P2);
-                wB += iB * (Cross(cp1.rB, P1) + Cross(cp2.rB, P2));
+                const Vec2 P = (d.x + d.y) * normal;
+                vA -= mA * P;
+                wA -= iA * (d.x * cp1.rnA + d.y * cp2.rnA);
+                vB += mB * P;
+                wB += iB * (d.x * cp1.rnB + d.y * cp2.rnB);
                 cp1.normalImpulse = x.x;
                 cp2.normalImpulse = x.y;
             }

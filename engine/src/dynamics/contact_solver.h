@@ -15,15 +15,17 @@ namespace tumble {
 
 class Contact;
 
-/// One manifold point of a velocity constraint. 36 bytes.
+/// One manifold point of a velocity constraint. 36 bytes. The lever arms are kept only as their cross products with
+/// the normal and the tangent: that is all the iterations need (w x r . n = w (r x n), r x (lambda n) = lambda (r x
+/// n)).
 struct VelocityConstraintPoint {
-    Vec2 rA;                     // from body A's centre of mass to the point (m)
-    Vec2 rB;                     // from body B's centre of mass to the point (m)
-    float normalImpulse = 0.0f;  // accumulated (N s)
-    float tangentImpulse = 0.0f; // accumulated (N s)
-    float normalMass = 0.0f;     // 1 / effective mass along the normal
-    float tangentMass = 0.0f;    // 1 / effective mass along the tangent
-    float velocityBias = 0.0f;   // restitution target (m/s)
+    float rnA = 0.0f, rnB = 0.0f; // Cross(rA, normal), Cross(rB, normal), r from each centre of mass to the point (m)
+    float rtA = 0.0f, rtB = 0.0f; // Cross(rA, tangent), Cross(rB, tangent) (m)
+    float normalImpulse = 0.0f;   // accumulated (N s)
+    float tangentImpulse = 0.0f;  // accumulated (N s)
+    float normalMass = 0.0f;      // 1 / effective mass along the normal (1/kg)
+    float tangentMass = 0.0f;     // 1 / effective mass along the tangent (1/kg)
+    float velocityBias = 0.0f;    // restitution target (m/s)
 };
 static_assert(sizeof(VelocityConstraintPoint) == 36, "keep the velocity constraint point compact");
 
