@@ -103,6 +103,29 @@ TEST(CollideEdgeAndPolygon, BoxRestingOnAnEdgeGetsTwoPoints) {
     EXPECT_EQ(m.pointCount, 0) << "beyond the end";
 }
 
+TEST(CollideEdgeAndPolygon, ContactIdsStayTheSameWhileABoxSlidesAlongAChainEdge) {
+    const Vec2 ground[] = {{6, 0}, {3, 0}, {-3, 0}, {-6, 0}};
+    ChainShape chain;
+    ASSERT_TRUE(chain.CreateChain(ground, 4));
+    EdgeShape edge;
+    chain.GetChildEdge(&edge, 1);
+    const PolygonShape box = Box(0.5f, 0.5f);
+    Manifold first;
+    tumble::CollideEdgeAndPolygon(&first, &edge, XF(0, 0), &box, XF(-1.0f, 0.49f));
+    ASSERT_EQ(first.pointCount, 2);
+    EXPECT_NE(first.points[0].id.key, first.points[1].id.key);
+    for (int step = 1; step <= 100; ++step) {
+        const float x = -1.0f + 0.02f * static_cast<float>(step);
+        Manifold m;
+        tumble::CollideEdgeAndPolygon(&m, &edge, XF(0, 0), &box, XF(x, 0.49f, 0.001f * std::sin(float(step))));
+        ASSERT_EQ(m.pointCount, 2) << step;
+        tumble::PointState s1[2], s2[2];
+        tumble::GetPointStates(s1, s2, &first, &m);
+        EXPECT_EQ(s2[0], tumble::persistState) << step;
+        EXPECT_EQ(s2[1], tumble::persistState) << step;
+    }
+}
+
 TEST(CollideEdgeAndPolygon, BoxAgainstTheEndOfAnEdgeGetsTheSideNormal) {
     EdgeShape edge;
     edge.Set(Vec2(0, -1), Vec2(0, 1)); // a wall at x = 0

@@ -231,9 +231,8 @@ TEST(PolygonShape, RayCastHitsTheEnteredFaceAtTheAnalyticFraction) {
     box.SetAsBox(1.0f, 1.0f);
     const Transform xf = XF(3.0f, 0.0f, 0.25f * tumble::pi); // a diamond with its left corner at x = 3 - sqrt 2
     RayCastOutput out;
-    // Horizontal ray at y = 0.5 hits the lower-left face; that face is x + y = 3 - sqrt 2 rotated... exact:
-    // the face through (3 - sqrt2, 0) and (3, -sqrt2) has normal (-1, -1)/sqrt2; at y = 0.5 the upper-left face
-    // x - y = 3 - sqrt 2 is hit at x = 3.5 - sqrt 2.
+    // A horizontal ray at y = 0.5 enters through the upper-left face, the line x - y = 3 - sqrt 2 through
+    // (3 - sqrt 2, 0) and (3, sqrt 2) with outward normal (-1, 1) / sqrt 2: at x = 3.5 - sqrt 2.
     const float s2 = std::sqrt(2.0f);
     ASSERT_TRUE(box.RayCast(&out, RayCastInput{Vec2(0, 0.5f), Vec2(10, 0.5f), 1.0f}, xf, 0));
     EXPECT_NEAR(out.fraction, (3.5f - s2) / 10.0f, 1e-5f);
