@@ -1,1 +1,1 @@
-# Launcher comes later in this file; placeholder so the games folder configures.
+tumble_add_game(tumble OBJECTS catalogue.cpp launcher.cpp launcher_render.cpp MAIN main.cpp)

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -144,12 +145,19 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
     RenderWorld render;
     RenderWorld::Impl& rw = render.GetImpl();
     if (!headless) {
-        if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 ||
-            !rw.Create(settings.name, settings.width, settings.height, false, error)) {
+        // SDL falls back to its offscreen or dummy driver when there is no display: that is no window either.
+        // With no X11 or Wayland display named (and no driver chosen), do not even ask SDL to probe.
+        const bool named = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("SDL_VIDEODRIVER");
+        if (!named) error = "DISPLAY and WAYLAND_DISPLAY are not set";
+        const bool video = named && SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) == 0;
+        const char* driver = video ? SDL_GetCurrentVideoDriver() : nullptr;
+        const bool invisible = driver && (std::strcmp(driver, "offscreen") == 0 || std::strcmp(driver, "dummy") == 0);
+        if (invisible) error = std::string("SDL's video driver is '") + driver + "'";
+        if (!video || invisible || !rw.Create(settings.name, settings.width, settings.height, false, error)) {
             const std::string why = error.empty() ? SDL_GetError() : error;
             const int ticks = run.ticks >= 0 ? run.ticks : info.defaultHeadlessTicks;
-            std::fprintf(stderr, "%s: no display (%s); running headless for %d ticks%s\n", program.c_str(), why.c_str(),
-                         ticks, run.screenshots.empty() ? " (use --screenshot TICK:FILE to see frames)" : "");
+            std::fprintf(stderr, "%s: no display (%s); running headless (%d ticks)%s\n", program.c_str(), why.c_str(),
+                         ticks, run.screenshots.empty() ? "; use --screenshot TICK:FILE to see frames" : "");
             SDL_QuitSubSystem(SDL_INIT_VIDEO);
             headless = true;
             if (run.keys.Events().empty() && !info.demoKeys.empty()) run.keys.Parse(info.demoKeys, error);

@@ -68,6 +68,9 @@ bool Options::Apply(const std::vector<std::pair<std::string, std::string>>& sets
             case OptionSpec::Kind::Float:
                 ok = ParseDouble(value, number) && number >= spec->min && number <= spec->max;
                 break;
+            case OptionSpec::Kind::String:
+                ok = !value.empty();
+                break;
             case OptionSpec::Kind::Choice:
                 ok = false;
                 for (const std::string& c : spec->choices)
@@ -90,6 +93,9 @@ bool Options::Apply(const std::vector<std::pair<std::string, std::string>>& sets
                     error += range;
                     break;
                 }
+                case OptionSpec::Kind::String:
+                    error += "want a value";
+                    break;
                 case OptionSpec::Kind::Choice:
                     error += "want one of";
                     for (const std::string& c : spec->choices)
@@ -138,6 +144,9 @@ std::string Options::Help() const {
                 break;
             case OptionSpec::Kind::Float:
                 out += "X";
+                break;
+            case OptionSpec::Kind::String:
+                out += "TEXT";
                 break;
             case OptionSpec::Kind::Choice:
                 for (std::size_t i = 0; i < spec.choices.size(); ++i)

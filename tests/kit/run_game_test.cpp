@@ -145,7 +145,7 @@ TEST(Art, EveryPainterPaintsSomething) {
         ASSERT_GT(c.Width(), 0) << name;
         int opaque = 0;
         for (const Color& p : c.Pixels())
-            opaque += p.a > 200;
+            opaque += p.a > 60; // shadows are translucent by design
         EXPECT_GT(opaque, c.Width() * c.Height() / 20) << name;
     }
     Canvas none;

@@ -11,7 +11,7 @@ namespace tumble::kit {
 
 /// One option a game understands.
 struct OptionSpec {
-    enum class Kind { Bool, Int, Float, Choice };
+    enum class Kind { Bool, Int, Float, Choice, String };
     std::string name;
     Kind kind = Kind::Bool;
     std::string defaultValue;         ///< as it would be written after '='
