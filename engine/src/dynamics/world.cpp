@@ -157,8 +157,18 @@ Joint* World::CreateJoint(const JointDef* def) {
         TUMBLE_ERROR("World::CreateJoint", "the bodies belong to another world; no joint created");
         return nullptr;
     }
-    Joint* j = CreateJointOfType(def, &m_blockAllocator);
+    Joint* j = nullptr;
+    if (m_jointFactory != nullptr) j = m_jointFactory(def, &m_blockAllocator, m_jointFactoryContext);
+    if (j == nullptr) j = CreateJointOfType(def, &m_blockAllocator);
     if (j == nullptr) return nullptr;
+    if (j->m_allocationSize <= 0 || j->m_bodyA != def->bodyA || j->m_bodyB != def->bodyB) {
+        // A custom factory's bug: the world could not free the joint or would link the wrong bodies. The block
+        // stays in the allocator until the world goes.
+        TUMBLE_ERROR("World::CreateJoint", "the joint factory gave a joint without m_allocationSize or with other "
+                                           "bodies than the definition; no joint created");
+        j->~Joint();
+        return nullptr;
+    }
 
     j->m_prev = nullptr;
     j->m_next = m_jointList;
@@ -220,11 +230,18 @@ void World::DestroyJoint(Joint* j) {
     m_blockAllocator.Free(j, size);
     --m_jointCount;
 
-    // The bodies may collide again: look at their contacts at the next step.
+    // The bodies may collide again: look at their contacts at the next step, and touch body B's proxies so the
+    // broad-phase reports the pairs the joint had suppressed (they would otherwise wait for a proxy to move).
     if (!collideConnected) {
         for (ContactEdge* edge = bodyB->m_contactList; edge != nullptr; edge = edge->next) {
             if (edge->other == bodyA) edge->contact->m_flags |= Contact::e_filterFlag;
         }
+        BroadPhase* broadPhase = &m_contactManager.m_broadPhase;
+        for (Fixture* f = bodyB->m_fixtureList; f != nullptr; f = f->m_next) {
+            for (int32_t i = 0; i < f->m_proxyCount; ++i)
+                broadPhase->TouchProxy(f->m_proxies[i].proxyId);
+        }
+        m_newContacts = true;
     }
 }
 
