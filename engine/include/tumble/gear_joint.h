@@ -1,0 +1,101 @@
+// The gear joint (the book's Section 6.6): couples two revolute or prismatic joints so that
+// coordinate1 + ratio * coordinate2 stays constant (angles in rad, translations in m), like meshed gears or a
+// rack and pinion. A negative ratio turns both the same way.
+#pragma once
+
+#include "tumble/joint.h"
+
+namespace tumble {
+
+/// Definition of a gear joint. joint1 and joint2 must exist, be revolute or prismatic, and each have a fixed
+/// body A (typically the ground) and the geared body B. The gear's bodies are joint1's body B and joint2's body B
+/// (as Box2D derives them): Initialize sets them, or set bodyA / bodyB to those bodies yourself.
+struct GearJointDef : public JointDef {
+    GearJointDef() { type = e_gearJoint; }
+
+    /// Sets joint1, joint2, ratio and the bodies derived from the joints (ours: Box2D has no Initialize here).
+    void Initialize(Joint* joint1, Joint* joint2, float ratio);
+
+    /// The first revolute or prismatic joint.
+    Joint* joint1 = nullptr;
+    /// The second revolute or prismatic joint.
+    Joint* joint2 = nullptr;
+    /// coordinate1 + ratio * coordinate2 = constant (rad/rad, m/rad, rad/m or m/m). Must be finite, non-zero.
+    float ratio = 1.0f;
+};
+
+/// Couples two joints' coordinates. @warning Each of the two joints' body A should be static or at least not
+/// the other joint's geared body. When joint1 or joint2 is destroyed the gear becomes inert (GetJoint1 or
+/// GetJoint2 returns nullptr, IsOrphaned() is true) until you destroy it; see docs/joints.md.
+class GearJoint : public Joint {
+  public:
+    Vec2 GetAnchorA() const override;
+    Vec2 GetAnchorB() const override;
+    Vec2 GetReactionForce(float inv_dt) const override;
+    float GetReactionTorque(float inv_dt) const override;
+
+    /// The coupled joints; nullptr once that joint has been destroyed.
+    Joint* GetJoint1() { return m_joint1; }
+    Joint* GetJoint2() { return m_joint2; }
+    /// True once joint1 or joint2 has been destroyed: the gear then does nothing.
+    bool IsOrphaned() const { return m_joint1 == nullptr || m_joint2 == nullptr; }
+    /// The ratio; rejects non-finite or zero values.
+    void SetRatio(float ratio);
+    float GetRatio() const { return m_ratio; }
+
+    /// The first live gear joint that uses joint (a revolute or prismatic joint), or nullptr: the hook for
+    /// destroying a joint's gears with it (World::DestroyJoint, see docs/joints.md).
+    static GearJoint* FirstGearOf(Joint* joint);
+
+  private:
+    friend struct JointFactory;
+    friend class RevoluteJoint;
+    friend class PrismaticJoint;
+    explicit GearJoint(const GearJointDef* def);
+    ~GearJoint() override;
+    static bool IsValidDef(const GearJointDef* def);
+    /// Called by a dying revolute or prismatic joint: every gear in its list forgets it.
+    static void DetachAll(GearJoint* head, const Joint* dying);
+    /// The next gear in joint's list after this one.
+    GearJoint* NextGearOf(const Joint* joint) const { return joint == m_joint1 ? m_nextGear1 : m_nextGear2; }
+
+    void InitVelocityConstraints(const SolverData& data) override;
+    void WarmStart(const SolverData& data) override;
+    void SolveVelocityConstraints(const SolverData& data) override;
+    bool SolvePositionConstraints(const SolverData& data) override;
+
+    /// The solver slot of a coupled joint's body A in this step, or -1 when it is static or not being solved (the
+    /// gear then sees it as fixed where it is).
+    static int32_t OuterSlot(const Joint* joint, const Body* body);
+    /// The solver state of body C (k = 0) or D (k = 1) in this step.
+    SolverBody* Outer(const SolverData& data, int k) {
+        const int32_t slot = k == 0 ? m_indexC : m_indexD;
+        return slot >= 0 ? &data.bodies[slot] : (k == 0 ? &m_fixedC : &m_fixedD);
+    }
+
+    Joint* m_joint1;
+    Joint* m_joint2;
+    GearJoint* m_nextGear1 = nullptr; // in joint1's gear list
+    GearJoint* m_nextGear2 = nullptr; // in joint2's gear list
+    JointType m_typeA, m_typeB;
+    Body* m_bodyC; // joint1's body A
+    Body* m_bodyD; // joint2's body A
+
+    // Copied from joint1 (C, A) and joint2 (D, B).
+    Vec2 m_localAnchorA, m_localAnchorB, m_localAnchorC, m_localAnchorD;
+    Vec2 m_localAxisC, m_localAxisD;
+    float m_referenceAngleA, m_referenceAngleB;
+    float m_constant;
+    float m_ratio;
+    float m_impulse = 0.0f;
+
+    // Solver temporaries of the current step.
+    Vec2 m_lcA, m_lcB, m_lcC, m_lcD;
+    Vec2 m_JvAC, m_JvBD;
+    float m_JwA = 0.0f, m_JwB = 0.0f, m_JwC = 0.0f, m_JwD = 0.0f;
+    float m_mass = 0.0f;
+    int32_t m_indexC = -1, m_indexD = -1;
+    SolverBody m_fixedC, m_fixedD;
+};
+
+} // namespace tumble

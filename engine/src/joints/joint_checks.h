@@ -1,0 +1,43 @@
+// Validation of joint definitions and setters (STYLE.md point 5: report, then survive). Each check reports a
+// clear error naming the call, the joint and the bad value, and returns false so that the caller refuses.
+#pragma once
+
+#include "tumble/error.h"
+#include "tumble/math.h"
+
+namespace tumble::joints {
+
+/// The call named in errors from a definition: World::CreateJoint is what the user called.
+inline constexpr const char* createCall = "World::CreateJoint";
+
+inline bool CheckFinite(const char* call, const char* what, const Vec2& v) {
+    if (v.IsValid()) return true;
+    TUMBLE_ERROR(call, "%s (%g, %g) must be finite; refused", what, double(v.x), double(v.y));
+    return false;
+}
+
+inline bool CheckFinite(const char* call, const char* what, float x) {
+    if (IsValid(x)) return true;
+    TUMBLE_ERROR(call, "%s %g must be finite; refused", what, double(x));
+    return false;
+}
+
+inline bool CheckNonNegative(const char* call, const char* what, float x) {
+    if (IsValid(x) && x >= 0.0f) return true;
+    TUMBLE_ERROR(call, "%s %g must be finite and >= 0; refused", what, double(x));
+    return false;
+}
+
+inline bool CheckRange(const char* call, const char* what, float lower, float upper) {
+    if (IsValid(lower) && IsValid(upper) && lower <= upper) return true;
+    TUMBLE_ERROR(call, "%s [%g, %g] must be finite with lower <= upper; refused", what, double(lower), double(upper));
+    return false;
+}
+
+inline bool CheckAxis(const char* call, const char* what, const Vec2& axis) {
+    if (axis.IsValid() && axis.LengthSquared() > 1e-12f) return true;
+    TUMBLE_ERROR(call, "%s (%g, %g) must be finite and non-zero; refused", what, double(axis.x), double(axis.y));
+    return false;
+}
+
+} // namespace tumble::joints

@@ -1,0 +1,47 @@
+// The joint factory World::CreateJoint calls (Section 6.6): checks the definition of the type it names, then
+// placement-constructs the joint in the world's block allocator and records its size, so that the world can free
+// it without knowing its type. A bad definition is reported and creates nothing.
+#include <new>
+
+#include "tumble/block_allocator.h"
+#include "tumble/distance_joint.h"
+#include "tumble/error.h"
+#include "tumble/gear_joint.h"
+#include "tumble/joint.h"
+#include "tumble/prismatic_joint.h"
+#include "tumble/revolute_joint.h"
+
+namespace tumble {
+
+/// Friend of every joint type: the one place that may call their constructors.
+struct JointFactory {
+    template <typename J, typename D>
+    static Joint* Make(const JointDef* def, BlockAllocator* allocator) {
+        static_assert(sizeof(J) <= BlockAllocator::maxBlockSize, "joints come from the block allocator");
+        const D* d = static_cast<const D*>(def);
+        if (!J::IsValidDef(d)) return nullptr;
+        void* memory = allocator->Allocate(static_cast<int32_t>(sizeof(J)));
+        J* joint = new (memory) J(d);
+        joint->m_allocationSize = static_cast<int32_t>(sizeof(J));
+        return joint;
+    }
+};
+
+Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator) {
+    switch (def->type) {
+        case e_distanceJoint:
+            return JointFactory::Make<DistanceJoint, DistanceJointDef>(def, allocator);
+        case e_revoluteJoint:
+            return JointFactory::Make<RevoluteJoint, RevoluteJointDef>(def, allocator);
+        case e_prismaticJoint:
+            return JointFactory::Make<PrismaticJoint, PrismaticJointDef>(def, allocator);
+        case e_gearJoint:
+            return JointFactory::Make<GearJoint, GearJointDef>(def, allocator);
+        default:
+            break;
+    }
+    TUMBLE_ERROR("World::CreateJoint", "joint type %d is not a joint type; no joint created", int(def->type));
+    return nullptr;
+}
+
+} // namespace tumble
