@@ -69,6 +69,9 @@ TEST(World, ShiftOriginMovesEverythingButThePhysics) {
     scenes::Run(&b, 10);
     b.ShiftOrigin(Vec2(100.0f, 50.0f));
     EXPECT_NEAR(boxB->GetPosition().x, boxA->GetPosition().x - 100.0f, 1e-4f);
+    const AABB groundBox = b.GetBodyList()->GetNext()->GetFixtureList()->GetAABB(0);
+    EXPECT_NEAR(groundBox.upperBound.y, -50.0f + polygonRadius, 1e-4f); // the box and its skin
+    EXPECT_NEAR(groundBox.lowerBound.x, -140.0f - polygonRadius, 1e-4f);
     scenes::Run(&a, 100);
     scenes::Run(&b, 100);
     EXPECT_NEAR(boxB->GetPosition().x + 100.0f, boxA->GetPosition().x, 1e-3f);

@@ -343,6 +343,13 @@ void World::ShiftOrigin(const Vec2& newOrigin) {
         b->m_xf0.p -= newOrigin;
         b->m_sweep.c0 -= newOrigin;
         b->m_sweep.c -= newOrigin;
+        // The proxies' cached boxes too, so that Fixture::GetAABB stays right for bodies that do not move.
+        for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next) {
+            for (int32_t i = 0; i < f->m_proxyCount; ++i) {
+                f->m_proxies[i].aabb.lowerBound -= newOrigin;
+                f->m_proxies[i].aabb.upperBound -= newOrigin;
+            }
+        }
     }
     for (Joint* j = m_jointList; j != nullptr; j = j->m_next)
         j->ShiftOrigin(newOrigin);
