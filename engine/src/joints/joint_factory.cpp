@@ -6,10 +6,17 @@
 #include "tumble/block_allocator.h"
 #include "tumble/distance_joint.h"
 #include "tumble/error.h"
+#include "tumble/friction_joint.h"
 #include "tumble/gear_joint.h"
 #include "tumble/joint.h"
+#include "tumble/motor_joint.h"
+#include "tumble/mouse_joint.h"
 #include "tumble/prismatic_joint.h"
+#include "tumble/pulley_joint.h"
 #include "tumble/revolute_joint.h"
+#include "tumble/rope_joint.h"
+#include "tumble/weld_joint.h"
+#include "tumble/wheel_joint.h"
 
 namespace tumble {
 
@@ -37,7 +44,21 @@ Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator) {
             return JointFactory::Make<PrismaticJoint, PrismaticJointDef>(def, allocator);
         case e_gearJoint:
             return JointFactory::Make<GearJoint, GearJointDef>(def, allocator);
-        default:
+        case e_pulleyJoint:
+            return JointFactory::Make<PulleyJoint, PulleyJointDef>(def, allocator);
+        case e_mouseJoint:
+            return JointFactory::Make<MouseJoint, MouseJointDef>(def, allocator);
+        case e_wheelJoint:
+            return JointFactory::Make<WheelJoint, WheelJointDef>(def, allocator);
+        case e_weldJoint:
+            return JointFactory::Make<WeldJoint, WeldJointDef>(def, allocator);
+        case e_frictionJoint:
+            return JointFactory::Make<FrictionJoint, FrictionJointDef>(def, allocator);
+        case e_ropeJoint:
+            return JointFactory::Make<RopeJoint, RopeJointDef>(def, allocator);
+        case e_motorJoint:
+            return JointFactory::Make<MotorJoint, MotorJointDef>(def, allocator);
+        case e_unknownJoint:
             break;
     }
     TUMBLE_ERROR("World::CreateJoint", "joint type %d is not a joint type; no joint created", int(def->type));

@@ -1,0 +1,69 @@
+// The mouse joint (the book's Section 6.6): pulls a point of a body towards a target with a soft spring of
+// limited force, for dragging bodies with the mouse in a testbed. Body A is unused (give it the ground).
+#pragma once
+
+#include "tumble/joint.h"
+
+namespace tumble {
+
+/// Definition of a mouse joint. bodyB is the dragged body; target is also where it is grabbed.
+struct MouseJointDef : public JointDef {
+    MouseJointDef() { type = e_mouseJoint; }
+
+    /// The initial target, and the grabbed point, in world coordinates (m). Must be finite.
+    Vec2 target;
+    /// The largest pulling force (N), typically a multiple of the body's weight. Must be finite and >= 0.
+    float maxForce = 0.0f;
+    /// The spring's natural frequency (Hz). Must be finite and > 0.
+    float frequencyHz = 5.0f;
+    /// The spring's damping ratio. Must be finite and >= 0.
+    float dampingRatio = 0.7f;
+};
+
+/// Drags body B's grabbed point towards the target.
+class MouseJoint : public Joint {
+  public:
+    /// The target (m).
+    Vec2 GetAnchorA() const override;
+    /// The grabbed point on body B (m).
+    Vec2 GetAnchorB() const override;
+    Vec2 GetReactionForce(float inv_dt) const override;
+    /// Always 0.
+    float GetReactionTorque(float inv_dt) const override;
+
+    /// Moves the target (m), waking body B; rejects non-finite values.
+    void SetTarget(const Vec2& target);
+    const Vec2& GetTarget() const { return m_targetA; }
+    void SetMaxForce(float force);
+    float GetMaxForce() const { return m_maxForce; }
+    void SetFrequency(float hz);
+    float GetFrequency() const { return m_frequencyHz; }
+    void SetDampingRatio(float ratio);
+    float GetDampingRatio() const { return m_dampingRatio; }
+    void ShiftOrigin(const Vec2& newOrigin) override;
+
+  private:
+    friend struct JointFactory;
+    explicit MouseJoint(const MouseJointDef* def);
+    static bool IsValidDef(const MouseJointDef* def);
+
+    void InitVelocityConstraints(const SolverData& data) override;
+    void WarmStart(const SolverData& data) override;
+    void SolveVelocityConstraints(const SolverData& data) override;
+    bool SolvePositionConstraints(const SolverData& data) override;
+
+    Vec2 m_localAnchorB;
+    Vec2 m_targetA;
+    float m_frequencyHz, m_dampingRatio;
+    float m_maxForce;
+    Vec2 m_impulse;
+
+    // Solver temporaries of the current step.
+    Vec2 m_localCenterB;
+    Vec2 m_rB;
+    Mat22 m_mass;
+    Vec2 m_C; // position error times the spring's bias factor (m/s)
+    float m_gamma = 0.0f;
+};
+
+} // namespace tumble

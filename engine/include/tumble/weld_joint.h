@@ -1,0 +1,67 @@
+// The weld joint (the book's Section 6.6): glues two bodies together at an anchor, rigidly, or with a soft
+// angular spring (frequencyHz > 0) so that the weld flexes and recovers.
+#pragma once
+
+#include "tumble/joint.h"
+
+namespace tumble {
+
+/// Definition of a weld joint.
+struct WeldJointDef : public JointDef {
+    WeldJointDef() { type = e_weldJoint; }
+
+    /// Sets bodies, local anchors and the reference angle from one world anchor (m), the book's order.
+    void Initialize(Body* bodyA, Body* bodyB, const Vec2& anchor);
+
+    /// The anchor in body A's coordinates (m). Must be finite.
+    Vec2 localAnchorA;
+    /// The anchor in body B's coordinates (m). Must be finite.
+    Vec2 localAnchorB;
+    /// angleB - angleA held by the weld (rad). Must be finite.
+    float referenceAngle = 0.0f;
+    /// The angular spring's natural frequency (Hz); 0 makes the weld rigid. Must be finite and >= 0.
+    float frequencyHz = 0.0f;
+    /// The angular spring's damping ratio. Must be finite and >= 0.
+    float dampingRatio = 0.0f;
+};
+
+/// Glues two bodies.
+class WeldJoint : public Joint {
+  public:
+    Vec2 GetAnchorA() const override;
+    Vec2 GetAnchorB() const override;
+    Vec2 GetReactionForce(float inv_dt) const override;
+    float GetReactionTorque(float inv_dt) const override;
+
+    const Vec2& GetLocalAnchorA() const { return m_localAnchorA; }
+    const Vec2& GetLocalAnchorB() const { return m_localAnchorB; }
+    float GetReferenceAngle() const { return m_referenceAngle; }
+    /// The angular spring's frequency (Hz, 0 = rigid) and damping ratio; reject negative or non-finite values.
+    void SetFrequency(float hz);
+    float GetFrequency() const { return m_frequencyHz; }
+    void SetDampingRatio(float ratio);
+    float GetDampingRatio() const { return m_dampingRatio; }
+
+  private:
+    friend struct JointFactory;
+    explicit WeldJoint(const WeldJointDef* def);
+    static bool IsValidDef(const WeldJointDef* def);
+
+    void InitVelocityConstraints(const SolverData& data) override;
+    void WarmStart(const SolverData& data) override;
+    void SolveVelocityConstraints(const SolverData& data) override;
+    bool SolvePositionConstraints(const SolverData& data) override;
+
+    Vec2 m_localAnchorA, m_localAnchorB;
+    float m_referenceAngle;
+    float m_frequencyHz, m_dampingRatio;
+    Vec3 m_impulse;
+
+    // Solver temporaries of the current step.
+    Vec2 m_localCenterA, m_localCenterB;
+    Vec2 m_rA, m_rB;
+    Mat33 m_mass; // the inverse of K (rigid), or the point block's inverse plus the soft angle row's mass
+    float m_gamma = 0.0f, m_bias = 0.0f;
+};
+
+} // namespace tumble

@@ -1,0 +1,97 @@
+// The wheel joint (the book's Section 6.6, Box2D 2.2's wheel joint): body B's anchor stays on a line fixed in body
+// A, along which a damped spring suspends it, and B turns freely or by a motor (the Cannon Game's wheels,
+// Chapter 7).
+#pragma once
+
+#include "tumble/joint.h"
+
+namespace tumble {
+
+/// Definition of a wheel joint.
+struct WheelJointDef : public JointDef {
+    WheelJointDef() { type = e_wheelJoint; }
+
+    /// Sets bodies, local anchors and the local axis from a world anchor (m) and a world suspension axis (any
+    /// non-zero length), the book's argument order.
+    void Initialize(Body* bodyA, Body* bodyB, const Vec2& anchor, const Vec2& axis);
+
+    /// The anchor in body A's coordinates (m). Must be finite.
+    Vec2 localAnchorA;
+    /// The anchor (the wheel's axle) in body B's coordinates (m). Must be finite.
+    Vec2 localAnchorB;
+    /// The suspension axis in body A's coordinates; normalised by the joint. Must be finite and non-zero.
+    Vec2 localAxisA{1.0f, 0.0f};
+    /// Whether the motor drives the wheel's spin.
+    bool enableMotor = false;
+    /// The largest motor torque (N m). Must be finite and >= 0.
+    float maxMotorTorque = 0.0f;
+    /// The motor's target speed wB - wA (rad/s). Must be finite.
+    float motorSpeed = 0.0f;
+    /// The suspension spring's natural frequency (Hz); 0 makes the suspension rigid. Must be finite and >= 0.
+    float frequencyHz = 2.0f;
+    /// The suspension's damping ratio. Must be finite and >= 0.
+    float dampingRatio = 0.7f;
+};
+
+/// A wheel on a suspension.
+class WheelJoint : public Joint {
+  public:
+    Vec2 GetAnchorA() const override;
+    Vec2 GetAnchorB() const override;
+    /// The force (N) on body B: across the axis from the line constraint, along it from the spring.
+    Vec2 GetReactionForce(float inv_dt) const override;
+    /// The motor torque (N m) on body B.
+    float GetReactionTorque(float inv_dt) const override;
+
+    const Vec2& GetLocalAnchorA() const { return m_localAnchorA; }
+    const Vec2& GetLocalAnchorB() const { return m_localAnchorB; }
+    /// The unit suspension axis in body A's coordinates.
+    const Vec2& GetLocalAxisA() const { return m_localXAxisA; }
+    /// The suspension's translation along the axis (m).
+    float GetJointTranslation() const;
+    /// The wheel's spin wB - wA (rad/s).
+    float GetJointSpeed() const;
+
+    bool IsMotorEnabled() const { return m_enableMotor; }
+    void EnableMotor(bool flag);
+    void SetMotorSpeed(float speed);
+    float GetMotorSpeed() const { return m_motorSpeed; }
+    void SetMaxMotorTorque(float torque);
+    float GetMaxMotorTorque() const { return m_maxMotorTorque; }
+    float GetMotorTorque(float inv_dt) const { return inv_dt * m_motorImpulse; }
+
+    /// The suspension's frequency (Hz, 0 = rigid) and damping ratio; reject negative or non-finite values.
+    void SetSpringFrequencyHz(float hz);
+    float GetSpringFrequencyHz() const { return m_frequencyHz; }
+    void SetSpringDampingRatio(float ratio);
+    float GetSpringDampingRatio() const { return m_dampingRatio; }
+
+  private:
+    friend struct JointFactory;
+    explicit WheelJoint(const WheelJointDef* def);
+    static bool IsValidDef(const WheelJointDef* def);
+
+    void InitVelocityConstraints(const SolverData& data) override;
+    void WarmStart(const SolverData& data) override;
+    void SolveVelocityConstraints(const SolverData& data) override;
+    bool SolvePositionConstraints(const SolverData& data) override;
+
+    Vec2 m_localAnchorA, m_localAnchorB;
+    Vec2 m_localXAxisA, m_localYAxisA;
+    float m_impulse = 0.0f;       // line constraint (N s)
+    float m_motorImpulse = 0.0f;  // (N m s)
+    float m_springImpulse = 0.0f; // (N s)
+    float m_maxMotorTorque;
+    float m_motorSpeed;
+    float m_frequencyHz, m_dampingRatio;
+    bool m_enableMotor;
+
+    // Solver temporaries of the current step.
+    Vec2 m_localCenterA, m_localCenterB;
+    Vec2 m_ax, m_ay;
+    float m_sAx = 0.0f, m_sBx = 0.0f, m_sAy = 0.0f, m_sBy = 0.0f;
+    float m_mass = 0.0f, m_motorMass = 0.0f, m_springMass = 0.0f;
+    float m_bias = 0.0f, m_gamma = 0.0f;
+};
+
+} // namespace tumble
