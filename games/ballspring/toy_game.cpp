@@ -97,7 +97,7 @@ void ToyGameObjects::Update() {
     for (const classic::ToyEvent& event : toy_.Events())
         context_.sound.Play(SoundName(event.sound));
     history_.push_back(Positions(toy_));
-    if (history_.size() > 61) history_.pop_front();
+    if (history_.size() > historyLength) history_.pop_front();
 }
 
 float ToyGameObjects::MaxRestError() const {
@@ -116,11 +116,19 @@ float ToyGameObjects::MaxRestError() const {
 }
 
 bool ToyGameObjects::Settled() const {
-    if (history_.size() < 61) return false;
-    const std::vector<Vec2>& now = history_.back();
-    for (const std::vector<Vec2>& then : history_)
-        for (std::size_t i = 0; i < now.size() && i < then.size(); ++i)
-            if (Distance(now[i], then[i]) > 0.5f) return false;
+    // Movement over the last second, between the mean positions of its first and last sixth: relaxation
+    // leaves a resting body trembling by about half a pixel from tick to tick (its 0.5 px tolerance), which
+    // is rest, not motion.
+    if (history_.size() < historyLength) return false;
+    const std::size_t n = history_.back().size(), span = 10;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec2 early, late;
+        for (std::size_t k = 0; k < span; ++k) {
+            early += history_[k][i];
+            late += history_[history_.size() - 1 - k][i];
+        }
+        if (Distance(early, late) > 0.5f * static_cast<float>(span)) return false;
+    }
     return true;
 }
 

@@ -33,7 +33,8 @@ class ToyGameObjects : public kit::Game {
     /// Largest |length - rest| over the stiff constraints (restitution > 0.49) of every body, or over all
     /// constraints of a body that has none, pixels.
     float MaxRestError() const;
-    /// True when no particle moved more than 0.5 px during the last second (60 ticks).
+    /// True when no particle moved more than 0.5 px during the last second (60 ticks), looking through the
+    /// sub-pixel tremble relaxation leaves (positions averaged over 10 ticks at each end).
     bool Settled() const;
     /// Pokes (Space presses) so far.
     int Pokes() const { return pokes_; }
@@ -48,7 +49,8 @@ class ToyGameObjects : public kit::Game {
     classic::SpringMode springMode_ = classic::SpringMode::Both;
     float minLength_ = 0.0f; // share of each spring's rest length, 0 = none
     int pokes_ = 0;
-    std::deque<std::vector<Vec2>> history_; // particle positions of the last 61 ticks
+    static constexpr std::size_t historyLength = 70; // a second, plus the sixth averaged at its start
+    std::deque<std::vector<Vec2>> history_;          // particle positions of the last ticks, oldest first
 };
 
 /// The program `ballspring`: name, settings, options and how to make the game.

@@ -34,6 +34,10 @@ bool Paint(std::string_view painter, const ArtRequest& request, Canvas& out) {
     return true;
 }
 
+bool HasPainter(std::string_view painter) {
+    return Registry().find(painter) != Registry().end();
+}
+
 std::vector<std::string> PainterNames() {
     std::vector<std::string> names;
     for (const auto& entry : Registry())

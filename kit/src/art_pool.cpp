@@ -14,12 +14,6 @@ int Or(int value, int fallback) {
     return value > 0 ? value : fallback;
 }
 
-float Hash01(int x, int y, unsigned seed) {
-    unsigned h = static_cast<unsigned>(x) * 73856093u ^ static_cast<unsigned>(y) * 19349663u ^ seed * 83492791u;
-    h = (h ^ (h >> 13)) * 1274126177u;
-    return static_cast<float>((h ^ (h >> 16)) & 0xffffu) / 65535.0f;
-}
-
 Canvas PoolTable(const ArtRequest& request) {
     const int w = Or(request.width, 1024), h = Or(request.height, 531);
     const float fw = static_cast<float>(w), fh = static_cast<float>(h);
@@ -46,7 +40,7 @@ Canvas PoolTable(const ArtRequest& request) {
                 h - static_cast<int>(woodY), [&](float x, float y) {
                     const float dx = (x - fw / 2) / (fw / 2), dy = (y - fh / 2) / (fh / 2);
                     const float lamp = 1.08f - 0.22f * (dx * dx * 0.6f + dy * dy);
-                    const float nap = 0.97f + 0.06f * Hash01(static_cast<int>(x), static_cast<int>(y), 3u);
+                    const float nap = 0.975f + 0.05f * ValueNoise(0.4f * x, 0.4f * y, 3u); // smooth: compresses well
                     return Shade(cloth, lamp * nap);
                 });
 

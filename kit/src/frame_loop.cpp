@@ -113,8 +113,13 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         run.settingsFile.empty() ? FindSettingsFile(program, info.settingsFile) : run.settingsFile;
     if (!LoadSettings(settingsFile, settings, error)) return Fail(program, error);
 
-    // Every sprite and sound is made before anything opens, so that bad settings fail fast.
-    std::vector<std::pair<std::string, Canvas>> pictures;
+    // Every sprite and sound is checked before anything opens, so that bad settings fail fast. Sprites are
+    // painted when the first frame is drawn (headless runs without screenshots never paint).
+    struct Picture {
+        std::string name, painter;
+        ArtRequest request;
+    };
+    std::vector<Picture> pictures;
     for (const SpriteSetting& sprite : settings.sprites) {
         ArtRequest request;
         request.width = sprite.width;
@@ -125,11 +130,10 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                                          "' has colour '" + sprite.color + "' (want #rrggbb)");
             request.hasColor = true;
         }
-        Canvas canvas;
-        if (!Paint(sprite.art, request, canvas))
+        if (!HasPainter(sprite.art))
             return Fail(program, settingsFile + ":" + std::to_string(sprite.line) + ": sprite '" + sprite.name +
                                      "' has no painter '" + sprite.art + "'");
-        pictures.emplace_back(sprite.name, std::move(canvas));
+        pictures.push_back({sprite.name, sprite.art, request});
     }
     SoundManager sound;
     for (const SoundSetting& s : settings.sounds) {
@@ -165,9 +169,17 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
     }
     if (headless && !rw.Create(settings.name, settings.width, settings.height, true, error))
         return Fail(program, error);
-    for (const auto& [name, canvas] : pictures)
-        render.AddSprite(name, canvas);
-    pictures.clear();
+    bool painted = false;
+    auto paintSprites = [&]() {
+        if (painted) return;
+        painted = true;
+        for (const Picture& picture : pictures) {
+            Canvas canvas;
+            Paint(picture.painter, picture.request, canvas);
+            render.AddSprite(picture.name, canvas);
+        }
+    };
+    if (!headless) paintSprites();
 
     AudioOut audio;
     if (!headless) {
@@ -216,6 +228,7 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         timer.Tick();
         for (const ScreenshotRequest& shot : run.screenshots)
             if (shot.tick == tick) {
+                paintSprites();
                 rw.BeginFrame();
                 game->Draw(render);
                 std::string why;

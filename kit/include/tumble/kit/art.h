@@ -31,6 +31,9 @@ void RegisterPainter(std::string_view name, Painter painter);
 /// Paints with the named painter; false when there is none.
 bool Paint(std::string_view painter, const ArtRequest& request, Canvas& out);
 
+/// True when a painter of that name exists.
+bool HasPainter(std::string_view painter);
+
 /// Names of the painters known, sorted.
 std::vector<std::string> PainterNames();
 

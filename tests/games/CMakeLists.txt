@@ -1,0 +1,10 @@
+file(GLOB TUMBLE_GAMES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(TARGET tumble_game_pool AND TARGET tumble_game_ballspring AND TARGET tumble_game_tumble)
+    tumble_add_gtest(tumble_games_tests SOURCES ${TUMBLE_GAMES_TEST_SOURCES}
+        LIBS tumble_game_pool tumble_game_ballspring tumble_game_tumble)
+    # The launcher test starts the real programs from bin/.
+    add_dependencies(tumble_games_tests pool ballspring tumble)
+    target_compile_definitions(tumble_games_tests PRIVATE
+        TUMBLE_GAMES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/games"
+        TUMBLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+endif()
