@@ -52,7 +52,7 @@ class DistanceJoint : public Joint {
     float GetDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit DistanceJoint(const DistanceJointDef* def);
     static bool IsValidDef(const DistanceJointDef* def);
 

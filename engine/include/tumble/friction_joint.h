@@ -41,7 +41,7 @@ class FrictionJoint : public Joint {
     float GetMaxTorque() const { return m_maxTorque; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit FrictionJoint(const FrictionJointDef* def);
     static bool IsValidDef(const FrictionJointDef* def);
 

@@ -48,7 +48,7 @@ class GearJoint : public Joint {
     static GearJoint* FirstGearOf(Joint* joint);
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     friend class RevoluteJoint;
     friend class PrismaticJoint;
     explicit GearJoint(const GearJointDef* def);

@@ -50,7 +50,7 @@ class MotorJoint : public Joint {
     float GetCorrectionFactor() const { return m_correctionFactor; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit MotorJoint(const MotorJointDef* def);
     static bool IsValidDef(const MotorJointDef* def);
 

@@ -43,7 +43,7 @@ class MouseJoint : public Joint {
     void ShiftOrigin(const Vec2& newOrigin) override;
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit MouseJoint(const MouseJointDef* def);
     static bool IsValidDef(const MouseJointDef* def);
 

@@ -77,7 +77,7 @@ class PrismaticJoint : public Joint {
     float GetMotorForce(float inv_dt) const { return inv_dt * m_motorImpulse; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     friend class GearJoint;
     explicit PrismaticJoint(const PrismaticJointDef* def);
     ~PrismaticJoint() override;

@@ -62,7 +62,7 @@ class PulleyJoint : public Joint {
     void Draw(tumble::Draw* draw) const override;
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit PulleyJoint(const PulleyJointDef* def);
     static bool IsValidDef(const PulleyJointDef* def);
 

@@ -74,7 +74,7 @@ class RevoluteJoint : public Joint {
     float GetMotorTorque(float inv_dt) const { return inv_dt * m_motorImpulse; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     friend class GearJoint;
     explicit RevoluteJoint(const RevoluteJointDef* def);
     ~RevoluteJoint() override;

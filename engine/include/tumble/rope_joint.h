@@ -41,7 +41,7 @@ class RopeJoint : public Joint {
     bool IsTaut() const { return m_taut; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit RopeJoint(const RopeJointDef* def);
     static bool IsValidDef(const RopeJointDef* def);
 

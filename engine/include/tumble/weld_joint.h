@@ -43,7 +43,7 @@ class WeldJoint : public Joint {
     float GetDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit WeldJoint(const WeldJointDef* def);
     static bool IsValidDef(const WeldJointDef* def);
 

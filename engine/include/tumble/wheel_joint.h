@@ -67,7 +67,7 @@ class WheelJoint : public Joint {
     float GetSpringDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointFactory;
+    friend struct JointMaker;
     explicit WheelJoint(const WheelJointDef* def);
     static bool IsValidDef(const WheelJointDef* def);
 

@@ -21,7 +21,7 @@
 namespace tumble {
 
 /// Friend of every joint type: the one place that may call their constructors.
-struct JointFactory {
+struct JointMaker {
     template <typename J, typename D>
     static Joint* Make(const JointDef* def, BlockAllocator* allocator) {
         static_assert(sizeof(J) <= BlockAllocator::maxBlockSize, "joints come from the block allocator");
@@ -37,27 +37,27 @@ struct JointFactory {
 Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator) {
     switch (def->type) {
         case e_distanceJoint:
-            return JointFactory::Make<DistanceJoint, DistanceJointDef>(def, allocator);
+            return JointMaker::Make<DistanceJoint, DistanceJointDef>(def, allocator);
         case e_revoluteJoint:
-            return JointFactory::Make<RevoluteJoint, RevoluteJointDef>(def, allocator);
+            return JointMaker::Make<RevoluteJoint, RevoluteJointDef>(def, allocator);
         case e_prismaticJoint:
-            return JointFactory::Make<PrismaticJoint, PrismaticJointDef>(def, allocator);
+            return JointMaker::Make<PrismaticJoint, PrismaticJointDef>(def, allocator);
         case e_gearJoint:
-            return JointFactory::Make<GearJoint, GearJointDef>(def, allocator);
+            return JointMaker::Make<GearJoint, GearJointDef>(def, allocator);
         case e_pulleyJoint:
-            return JointFactory::Make<PulleyJoint, PulleyJointDef>(def, allocator);
+            return JointMaker::Make<PulleyJoint, PulleyJointDef>(def, allocator);
         case e_mouseJoint:
-            return JointFactory::Make<MouseJoint, MouseJointDef>(def, allocator);
+            return JointMaker::Make<MouseJoint, MouseJointDef>(def, allocator);
         case e_wheelJoint:
-            return JointFactory::Make<WheelJoint, WheelJointDef>(def, allocator);
+            return JointMaker::Make<WheelJoint, WheelJointDef>(def, allocator);
         case e_weldJoint:
-            return JointFactory::Make<WeldJoint, WeldJointDef>(def, allocator);
+            return JointMaker::Make<WeldJoint, WeldJointDef>(def, allocator);
         case e_frictionJoint:
-            return JointFactory::Make<FrictionJoint, FrictionJointDef>(def, allocator);
+            return JointMaker::Make<FrictionJoint, FrictionJointDef>(def, allocator);
         case e_ropeJoint:
-            return JointFactory::Make<RopeJoint, RopeJointDef>(def, allocator);
+            return JointMaker::Make<RopeJoint, RopeJointDef>(def, allocator);
         case e_motorJoint:
-            return JointFactory::Make<MotorJoint, MotorJointDef>(def, allocator);
+            return JointMaker::Make<MotorJoint, MotorJointDef>(def, allocator);
         case e_unknownJoint:
             break;
     }

@@ -1,0 +1,122 @@
+// Gear joint: coordinate1 + ratio * coordinate2 stays constant for revolute-revolute and revolute-prismatic
+// pairs, with positive and negative ratios; the gear goes inert when a coupled joint is destroyed.
+#include <gtest/gtest.h>
+
+#include "error_capture.h"
+#include "joint_scenes.h"
+#include "tumble/gear_joint.h"
+#include "tumble/prismatic_joint.h"
+#include "tumble/revolute_joint.h"
+
+namespace tumble {
+namespace {
+
+using namespace joint_scenes;
+
+RevoluteJoint* Hinge(World* world, Body* ground, Body* body) {
+    RevoluteJointDef jd;
+    jd.Initialize(ground, body, body->GetPosition());
+    return static_cast<RevoluteJoint*>(world->CreateJoint(&jd));
+}
+
+TEST(GearJoint, RevoluteRevoluteRatioHolds) {
+    for (float ratio : {2.0f, -0.5f}) {
+        World world(Vec2(0.0f, -10.0f));
+        Body* ground = Anchor(&world);
+        Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+        Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 2.0f, 1.0f, -1);
+        RevoluteJoint* j1 = Hinge(&world, ground, gear1);
+        RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+        GearJointDef gd;
+        gd.Initialize(j1, j2, ratio);
+        auto* gear = static_cast<GearJoint*>(world.CreateJoint(&gd));
+        ASSERT_NE(gear, nullptr);
+        EXPECT_EQ(gear->GetBodyA(), gear1);
+        EXPECT_EQ(gear->GetBodyB(), gear2);
+        float worst = 0.0f;
+        for (int i = 0; i < 120; ++i) {
+            gear1->ApplyTorque(20.0f);
+            world.Step(timeStep, velocityIterations, positionIterations);
+            worst = Max(worst, Abs(j1->GetJointAngle() + ratio * j2->GetJointAngle()));
+        }
+        EXPECT_GT(Abs(j1->GetJointAngle()), 0.2f) << "ratio " << ratio; // it did turn
+        EXPECT_LT(worst, linearSlop) << "ratio " << ratio;
+        // Speeds too: w1 = -ratio * w2.
+        EXPECT_NEAR(j1->GetJointSpeed(), -ratio * j2->GetJointSpeed(), 1e-3f * Abs(j1->GetJointSpeed()) + 1e-4f);
+    }
+}
+
+TEST(GearJoint, RevolutePrismaticRackAndPinionHolds) {
+    for (float ratio : {1.5f, -1.5f}) {
+        World world(Vec2(0.0f, -10.0f));
+        Body* ground = Anchor(&world);
+        Body* pinion = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+        Body* rack = Box(&world, Vec2(0.0f, -1.5f), 3.0f, 0.25f, 1.0f, 0.0f, -1);
+        RevoluteJoint* j1 = Hinge(&world, ground, pinion);
+        PrismaticJointDef pd;
+        pd.Initialize(ground, rack, rack->GetPosition(), Vec2(1.0f, 0.0f));
+        auto* j2 = static_cast<PrismaticJoint*>(world.CreateJoint(&pd));
+        GearJointDef gd;
+        gd.Initialize(j1, j2, ratio);
+        ASSERT_NE(world.CreateJoint(&gd), nullptr);
+        float worst = 0.0f;
+        for (int i = 0; i < 120; ++i) {
+            rack->ApplyForceToCenter(Vec2(30.0f, 0.0f));
+            world.Step(timeStep, velocityIterations, positionIterations);
+            worst = Max(worst, Abs(j1->GetJointAngle() + ratio * j2->GetJointTranslation()));
+        }
+        EXPECT_GT(Abs(j2->GetJointTranslation()), 0.5f) << "ratio " << ratio;
+        EXPECT_LT(worst, linearSlop) << "ratio " << ratio;
+    }
+}
+
+TEST(GearJoint, DestroyingACoupledJointLeavesTheGearInert) {
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+    Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
+    RevoluteJoint* j1 = Hinge(&world, ground, gear1);
+    RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+    GearJointDef gd;
+    gd.Initialize(j1, j2, 1.0f);
+    auto* gear = static_cast<GearJoint*>(world.CreateJoint(&gd));
+    EXPECT_EQ(GearJoint::FirstGearOf(j1), gear);
+    EXPECT_EQ(GearJoint::FirstGearOf(j2), gear);
+    StepWorld(&world, 10);
+    world.DestroyJoint(j1);
+    EXPECT_TRUE(gear->IsOrphaned());
+    EXPECT_EQ(gear->GetJoint1(), nullptr);
+    EXPECT_EQ(gear->GetJoint2(), j2);
+    // Stepping an inert gear is safe and it no longer couples: gear1 falls freely, gear2 stays hinged.
+    StepWorld(&world, 30);
+    EXPECT_LT(gear1->GetPosition().y, -1.0f);
+    EXPECT_NEAR(gear2->GetPosition().y, 0.0f, linearSlop);
+    // Destroying the gear unlinks it from the surviving joint.
+    world.DestroyJoint(gear);
+    EXPECT_EQ(GearJoint::FirstGearOf(j2), nullptr);
+    world.DestroyJoint(j2);
+    EXPECT_EQ(world.GetJointCount(), 0);
+}
+
+TEST(GearJoint, DestroyingABodyOrphansTheGearsOfItsJoints) {
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+    Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
+    RevoluteJoint* j1 = Hinge(&world, ground, gear1);
+    RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+    GearJointDef gd;
+    gd.Initialize(j1, j2, 1.0f);
+    world.CreateJoint(&gd);
+    // Destroying a gear's body destroys the gear (it is one of its joints) and the hinge.
+    world.DestroyBody(gear1);
+    EXPECT_EQ(world.GetJointCount(), 1);
+    EXPECT_EQ(GearJoint::FirstGearOf(j2), nullptr);
+    StepWorld(&world, 10);
+    // The ground's destruction takes the last hinge; the world's destructor then has nothing left to unlink.
+    world.DestroyBody(ground);
+    EXPECT_EQ(world.GetJointCount(), 0);
+}
+
+} // namespace
+} // namespace tumble
