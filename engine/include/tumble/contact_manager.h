@@ -27,11 +27,16 @@ class ContactManager {
     /// updates the manifolds of those with an awake body.
     void Collide();
 
+    /// The fixtures' proxies (one per shape child).
     BroadPhase m_broadPhase;
+    /// Every contact, touching or not (the world's GetContactList).
     Contact* m_contactList = nullptr;
     int32_t m_contactCount = 0;
+    /// Never null: the world's default filter unless the program set one.
     ContactFilter* m_contactFilter;
+    /// May be null.
     ContactListener* m_contactListener = nullptr;
+    /// The world's allocator, for contacts.
     BlockAllocator* m_allocator = nullptr;
 };
 

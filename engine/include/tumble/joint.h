@@ -15,7 +15,9 @@ class Body;
 class Draw;
 class Joint;
 
-enum JointType {
+/// The joint types (Section 6.6). A fixed underlying type, so that custom joints (World::SetJointFactory) may use
+/// values of their own beyond e_motorJoint.
+enum JointType : int32_t {
     e_unknownJoint,
     e_revoluteJoint,
     e_prismaticJoint,
