@@ -22,7 +22,7 @@ test-clang:
 	@$(MAKE) --no-print-directory test PRESET=clang
 
 run: build
-	@$(BUILD_DIR)/bin/tumble-classic-demo
+	@$(BUILD_DIR)/bin/tumble
 
 bench: build
 	@for b in $(BUILD_DIR)/bin/bench-*; do echo "== $$b"; $$b; done
