@@ -52,7 +52,7 @@ void RopeJoint::InitVelocityConstraints(const SolverData& data) {
     m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
     m_u = p.B->c + m_rB - p.A->c - m_rA;
     m_length = m_u.Length();
-    m_taut = m_length - m_maxLength > 0.0f;
+    m_taut = m_length - m_maxLength > -linearSlop; // at the stop (the solver holds it a hair inside)
     if (m_length > linearSlop) {
         m_u *= 1.0f / m_length;
     } else {
