@@ -111,15 +111,15 @@ inline std::vector<Body*> Chain(World* world, int32_t links, const Vec2& top = V
     return bodies;
 }
 
-/// Box2D's joint grid: n x n balls (radius 0.4, 1 m apart), each joined by revolute joints to its right and
-/// lower neighbours; the top row's two corners are static, so the net hangs and sags. Returns the bodies in row
-/// order, the top row first.
+/// Box2D v3's joint grid: n x n balls (radius 0.4, 1 m apart), each joined by revolute joints to its right and
+/// lower neighbours; seven balls in the middle of the top row are static, so the net hangs from them and its
+/// sides fall and swing in. Returns the bodies in row order, the top row first.
 inline std::vector<Body*> JointGrid(World* world, int32_t n, const Vec2& topLeft = Vec2(0.0f, 40.0f)) {
     std::vector<Body*> bodies(static_cast<std::size_t>(n * n), nullptr);
     for (int32_t row = 0; row < n; ++row) {
         for (int32_t col = 0; col < n; ++col) {
             BodyDef bd;
-            const bool pinned = row == 0 && (col == 0 || col == n - 1);
+            const bool pinned = row == 0 && col >= n / 2 - 3 && col <= n / 2 + 3;
             bd.type = pinned ? staticBody : dynamicBody;
             bd.position = topLeft + Vec2(static_cast<float>(col), -static_cast<float>(row));
             Body* body = world->CreateBody(&bd);
