@@ -9,7 +9,7 @@ const std::vector<CatalogueEntry>& Catalogue() {
          "Eight-Ball Pool End Game",
          "Part I, Chapter 3",
          "\u2191\u2193 place the cue ball, \u2190\u2192 aim, Space shoot / play again",
-         // Aim 0.08 rad below the eight ball: it is cut into the bottom side pocket.
+         // Aim 0.08 rad below the eight ball: it runs off the cushions into the bottom side pocket.
          "10-17:right,30:space",
          420,
          {25, 45, 419}},

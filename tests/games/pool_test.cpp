@@ -16,7 +16,8 @@ RunResult Pool(std::vector<std::string> args) {
 }
 
 // The scripts of these tests (keys by tick).
-const char* winning = "10-17:right,30:space";  // aim 0.08 rad low: the eight ball is cut into the bottom side pocket
+const char* winning =
+    "10-17:right,30:space"; // aim 0.08 rad low: the eight ball runs off the cushions into a side pocket
 const char* losing = "10-249:right,270:space"; // aim 2.4 rad away, at the bottom-left corner pocket
 
 } // namespace

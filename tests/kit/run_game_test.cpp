@@ -39,8 +39,10 @@ class Dot : public Game {
     int updates_ = 0;
 };
 
+// Per-test names: CTest runs the tests of this file in parallel processes.
 std::string Temp(const std::string& name) {
-    return ::testing::TempDir() + "kit_run_" + name;
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    return ::testing::TempDir() + "kit_run_" + test->test_suite_name() + "_" + test->name() + "_" + name;
 }
 
 std::string WriteSettings(const std::string& text) {
