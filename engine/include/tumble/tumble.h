@@ -35,3 +35,16 @@
 #include "tumble/time_step.h"
 #include "tumble/world.h"
 #include "tumble/world_callbacks.h"
+
+// Joints
+#include "tumble/distance_joint.h"
+#include "tumble/friction_joint.h"
+#include "tumble/gear_joint.h"
+#include "tumble/motor_joint.h"
+#include "tumble/mouse_joint.h"
+#include "tumble/prismatic_joint.h"
+#include "tumble/pulley_joint.h"
+#include "tumble/revolute_joint.h"
+#include "tumble/rope_joint.h"
+#include "tumble/weld_joint.h"
+#include "tumble/wheel_joint.h"
