@@ -98,5 +98,14 @@ TEST(Friction, BoxSlidesOnSlopeSteeperThanAtanMuAndStaysOnShallower) {
     EXPECT_NEAR(slide, expected, 0.05f * expected);
 }
 
+TEST(Friction, ThresholdIsSharpAroundAtanMu) {
+    // atan(0.5) = 26.57 degrees: one and a half degrees either side decides.
+    float expected = 0.0f;
+    EXPECT_LT(SlideDistance(25.0f * pi / 180.0f, 0.5f, 2.0f, &expected), 0.01f);
+    const float slide = SlideDistance(28.0f * pi / 180.0f, 0.5f, 2.0f, &expected);
+    EXPECT_GT(slide, 0.2f);
+    EXPECT_NEAR(slide, expected, 0.1f * expected);
+}
+
 } // namespace
 } // namespace tumble
