@@ -1,5 +1,7 @@
 // Gear joint: coordinate1 + ratio * coordinate2 stays constant for revolute-revolute and revolute-prismatic
 // pairs, with positive and negative ratios; the gear goes inert when a coupled joint is destroyed.
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "error_capture.h"
@@ -68,6 +70,36 @@ TEST(GearJoint, RevolutePrismaticRackAndPinionHolds) {
         EXPECT_GT(Abs(j2->GetJointTranslation()), 0.5f) << "ratio " << ratio;
         EXPECT_LT(worst, linearSlop) << "ratio " << ratio;
     }
+}
+
+TEST(GearJoint, CoupledJointsOnAMovingBodyAreSolvedThroughTheirSlots) {
+    // joint1's body A is a dynamic plate (itself hinged to the ground), so the gear acts on four moving bodies:
+    // body C is reached through joint1's solver slot.
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* plate = Box(&world, Vec2(0.0f, 0.0f), 2.0f, 0.2f, 1.0f, 0.0f, -1);
+    RevoluteJointDef pd;
+    pd.Initialize(ground, plate, Vec2(0.0f, 0.0f));
+    world.CreateJoint(&pd);
+    Body* gear1 = Ball(&world, Vec2(1.5f, 0.0f), 0.5f, 1.0f, -1);
+    Body* gear2 = Ball(&world, Vec2(0.0f, 3.0f), 0.5f, 1.0f, -1);
+    RevoluteJointDef h1;
+    h1.Initialize(plate, gear1, gear1->GetPosition());
+    auto* j1 = static_cast<RevoluteJoint*>(world.CreateJoint(&h1));
+    RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+    GearJointDef gd;
+    gd.Initialize(j1, j2, 2.0f);
+    ASSERT_NE(world.CreateJoint(&gd), nullptr);
+    float worst = 0.0f;
+    for (int i = 0; i < 120; ++i) {
+        gear2->ApplyTorque(5.0f);
+        world.Step(timeStep, velocityIterations, positionIterations);
+        worst = Max(worst, Abs(j1->GetJointAngle() + 2.0f * j2->GetJointAngle()));
+    }
+    EXPECT_LT(plate->GetAngle(), -0.5f); // the plate swung down under the gear's weight
+    EXPECT_GT(Abs(j2->GetJointAngle()), 0.2f);
+    EXPECT_LT(worst, 10.0f * linearSlop);
+    ::testing::Test::RecordProperty("moving_gear_worst_error", std::to_string(worst));
 }
 
 TEST(GearJoint, DestroyingACoupledJointLeavesTheGearInert) {
