@@ -83,6 +83,24 @@ TEST(Scenes, ChainOfFiftyRevoluteLinksStaysConnected) {
     EXPECT_LT(links.back()->GetPosition().y, 30.0f - 1.0f); // it fell
 }
 
+TEST(Scenes, WarmStartingTightensTheChain) {
+    // The joints' accumulated impulses carry over between steps: without them, the same iterations leave the
+    // hanging chain more stretched.
+    auto stretch = [](bool warm) {
+        World world(Vec2(0.0f, -10.0f));
+        world.SetWarmStarting(warm);
+        world.SetAllowSleeping(false);
+        Chain(&world, 50);
+        StepWorld(&world, 600); // long enough to hang nearly still
+        return LargestJointSeparation(world);
+    };
+    const float warm = stretch(true);
+    const float cold = stretch(false);
+    ::testing::Test::RecordProperty("hanging_chain_separation_warm_m", std::to_string(warm));
+    ::testing::Test::RecordProperty("hanging_chain_separation_cold_m", std::to_string(cold));
+    EXPECT_LT(warm, cold);
+}
+
 TEST(Scenes, JointGridTwentyByTwentyStaysConnected) {
     World world(Vec2(0.0f, -10.0f));
     std::vector<Body*> bodies = JointGrid(&world, 20);

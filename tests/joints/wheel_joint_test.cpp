@@ -61,6 +61,25 @@ TEST(WheelJoint, ChassisSettlesWhereTheSpringSays) {
     ::testing::Test::RecordProperty("expected_sag_m", std::to_string(sag));
 }
 
+TEST(WheelJoint, ZeroFrequencyIsARigidSuspension) {
+    World world(Vec2(0.0f, -10.0f));
+    Ground(&world);
+    Car car = MakeCar(&world);
+    for (WheelJoint* j : car.joints)
+        j->SetSpringFrequencyHz(0.0f);
+    float worst = 0.0f;
+    for (int i = 0; i < 120; ++i) {
+        world.Step(timeStep, velocityIterations, positionIterations);
+        for (WheelJoint* j : car.joints)
+            worst = Max(worst, Abs(j->GetJointTranslation()));
+    }
+    EXPECT_LT(worst, linearSlop);
+    // The wheels still turn freely.
+    car.wheels[0]->ApplyAngularImpulse(0.1f);
+    StepWorld(&world, 1);
+    EXPECT_GT(Abs(car.joints[0]->GetJointSpeed()), 0.1f);
+}
+
 TEST(WheelJoint, MotorsDriveTheCarAlongTheGround) {
     World world(Vec2(0.0f, -10.0f));
     Ground(&world);

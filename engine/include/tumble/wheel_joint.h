@@ -27,7 +27,8 @@ struct WheelJointDef : public JointDef {
     float maxMotorTorque = 0.0f;
     /// The motor's target speed wB - wA (rad/s). Must be finite.
     float motorSpeed = 0.0f;
-    /// The suspension spring's natural frequency (Hz); 0 makes the suspension rigid. Must be finite and >= 0.
+    /// The suspension spring's natural frequency (Hz); 0 makes the suspension rigid (the axle held at the anchor).
+    /// Must be finite and >= 0.
     float frequencyHz = 2.0f;
     /// The suspension's damping ratio. Must be finite and >= 0.
     float dampingRatio = 0.7f;

@@ -4,8 +4,10 @@
 // Line part (axis part along ay, rigid):
 //   C = ay . d,   Cdot = ay . (vB - vA) + sBy wB - sAy wA,   sAy = (d + rA) x ay, sBy = rB x ay
 //   K = mA + mB + iA sAy^2 + iB sBy^2
-// Spring part (axis part along ax, soft; frequencyHz = 0 leaves the suspension free, as Box2D 2.2):
+// Spring part (axis part along ax, soft):
 //   C = ax . d,   Cdot = ax . (vB - vA) + sBx wB - sAx wA,   K + gamma with the soft part's gamma and bias
+// frequencyHz = 0 makes this row rigid (gamma = bias = 0, and the position phase corrects it too), so that
+// frequency 0 means rigid for every soft joint; Box2D 2.2 instead drops the row and leaves the axle free.
 // Motor part (angle part): Cdot = wB - wA - motorSpeed, K = iA + iB, accumulated impulse within
 // +/- h maxMotorTorque. The position phase corrects only the line part.
 #include "tumble/wheel_joint.h"
@@ -108,20 +110,12 @@ void WheelJoint::InitVelocityConstraints(const SolverData& data) {
     const AxisRow spring = AxisFixedInA(m_ax, d, rA, rB);
     m_sAx = spring.crossA;
     m_sBx = spring.crossB;
-    m_springMass = 0.0f;
-    m_bias = 0.0f;
-    m_gamma = 0.0f;
-    if (m_frequencyHz > 0.0f) {
-        const float invMass = spring.InverseMass(p);
-        if (invMass > 0.0f) {
-            const SoftRow soft = SoftSpring(1.0f / invMass, m_frequencyHz, m_dampingRatio, Dot(d, m_ax), data.step.dt);
-            m_gamma = soft.gamma;
-            m_bias = soft.bias;
-            m_springMass = SafeInverse(invMass + m_gamma);
-        }
-    } else {
-        m_springImpulse = 0.0f;
-    }
+    // frequencyHz = 0 is a rigid suspension (the axle held at the anchor, as a revolute joint): gamma = bias = 0.
+    const float invMass = spring.InverseMass(p);
+    const SoftRow soft = SoftSpring(SafeInverse(invMass), m_frequencyHz, m_dampingRatio, Dot(d, m_ax), data.step.dt);
+    m_gamma = soft.gamma;
+    m_bias = soft.bias;
+    m_springMass = SafeInverse(invMass + m_gamma);
 
     if (m_enableMotor) {
         m_motorMass = SafeInverse(p.iA + p.iB);
@@ -177,7 +171,18 @@ bool WheelJoint::SolvePositionConstraints(const SolverData& data) {
     const AxisRow line = AxisFixedInA(Mul(qA, m_localYAxisA), d, rA, rB);
     const float C = Dot(d, line.n);
     line.Correct(p, -SafeInverse(line.InverseMass(p)) * C);
-    return Abs(C) <= linearSlop;
+    float error = Abs(C);
+    if (m_frequencyHz <= 0.0f) {
+        // Rigid suspension: the translation along the axis is an error too (one Gauss-Seidel pass after the line).
+        const Vec2 rA2 = Mul(Rot(p.A->a), m_localAnchorA - m_localCenterA);
+        const Vec2 rB2 = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
+        const Vec2 d2 = p.B->c + rB2 - p.A->c - rA2;
+        const AxisRow axial = AxisFixedInA(Mul(Rot(p.A->a), m_localXAxisA), d2, rA2, rB2);
+        const float Cx = Clamp(Dot(d2, axial.n), -maxLinearCorrection, maxLinearCorrection);
+        axial.Correct(p, -SafeInverse(axial.InverseMass(p)) * Cx);
+        error = Max(error, Abs(Cx));
+    }
+    return error <= linearSlop;
 }
 
 } // namespace tumble
