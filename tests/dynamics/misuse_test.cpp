@@ -6,6 +6,7 @@
 
 #include "error_capture.h"
 #include "scenes.h"
+#include "tumble/chain_shape.h"
 #include "tumble/joint.h"
 
 namespace tumble {
@@ -176,6 +177,35 @@ TEST(Misuse, DestroyingAForeignFixtureIsRefused) {
     EXPECT_EQ(errors.Count(), 1u);
     EXPECT_EQ(b->GetFixtureCount(), 1);
     EXPECT_EQ(a->GetFixtureCount(), 1);
+}
+
+} // namespace
+} // namespace tumble
+
+namespace tumble {
+namespace {
+
+TEST(Misuse, ShapesWithoutGeometryAreRefusedAsFixtures) {
+    tumble::testing::ErrorCapture errors;
+    World world(Vec2(0.0f, -10.0f));
+    BodyDef bd;
+    bd.type = dynamicBody;
+    Body* body = world.CreateBody(&bd);
+    ASSERT_NE(body, nullptr);
+
+    PolygonShape neverSet;
+    EXPECT_EQ(body->CreateFixture(&neverSet, 1.0f), nullptr);
+    PolygonShape failed;
+    const Vec2 collinear[3] = {Vec2(0.0f, 0.0f), Vec2(1.0f, 0.0f), Vec2(2.0f, 0.0f)};
+    EXPECT_FALSE(failed.Set(collinear, 3));
+    EXPECT_EQ(body->CreateFixture(&failed, 1.0f), nullptr);
+    ChainShape neverCreated;
+    EXPECT_EQ(body->CreateFixture(&neverCreated, 0.0f), nullptr);
+
+    EXPECT_TRUE(errors.Saw("Body::CreateFixture: polygon has 0 vertices"));
+    EXPECT_TRUE(errors.Saw("Body::CreateFixture: chain has 0 vertices"));
+    EXPECT_EQ(body->GetFixtureList(), nullptr);
+    EXPECT_EQ(body->GetMass(), 1.0f) << "a dynamic body without fixtures keeps the default unit mass";
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes.h"
+#include "tumble/chain_shape.h"
 #include "tumble/draw.h"
 
 namespace tumble {
@@ -97,6 +98,24 @@ TEST(World, DumpDescribesTheState) {
         },
         &lines);
     EXPECT_GT(lines, 20);
+}
+
+TEST(World, DumpReloadsAChainLoopAsALoop) {
+    World world(Vec2(0.0f, -10.0f));
+    BodyDef bd;
+    Body* ground = world.CreateBody(&bd);
+    const Vec2 square[4] = {Vec2(0.0f, 0.0f), Vec2(4.0f, 0.0f), Vec2(4.0f, 4.0f), Vec2(0.0f, 4.0f)};
+    ChainShape loop;
+    ASSERT_TRUE(loop.CreateLoop(square, 4));
+    ground->CreateFixture(&loop, 0.0f);
+    const Vec2 path[3] = {Vec2(10.0f, 0.0f), Vec2(12.0f, 1.0f), Vec2(14.0f, 0.0f)};
+    ChainShape open;
+    ASSERT_TRUE(open.CreateChain(path, 3));
+    ground->CreateFixture(&open, 0.0f);
+    std::string text;
+    world.Dump(&text);
+    EXPECT_NE(text.find("shape.CreateLoop(vs, 4);"), std::string::npos) << text;
+    EXPECT_NE(text.find("shape.CreateChain(vs, 3);"), std::string::npos) << text;
 }
 
 class CountingDraw : public Draw {

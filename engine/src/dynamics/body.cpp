@@ -4,10 +4,12 @@
 #include <new>
 
 #include "tumble/block_allocator.h"
+#include "tumble/chain_shape.h"
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
+#include "tumble/polygon_shape.h"
 #include "tumble/world.h"
 
 namespace tumble {
@@ -68,6 +70,19 @@ Fixture* Body::CreateFixture(const FixtureDef* def) {
     if (!IsValid(def->shape->m_radius) || def->shape->m_radius < 0.0f) {
         TUMBLE_ERROR("Body::CreateFixture", "shape radius %g must be finite and >= 0; no fixture created",
                      double(def->shape->m_radius));
+        return nullptr;
+    }
+    // A polygon whose Set failed, or a chain never created, has no geometry: it could never collide.
+    if (def->shape->GetType() == Shape::e_polygon && static_cast<const PolygonShape*>(def->shape)->m_count < 3) {
+        TUMBLE_ERROR("Body::CreateFixture",
+                     "polygon has %d vertices (Set failed or was never called); no fixture "
+                     "created",
+                     int(static_cast<const PolygonShape*>(def->shape)->m_count));
+        return nullptr;
+    }
+    if (def->shape->GetType() == Shape::e_chain && static_cast<const ChainShape*>(def->shape)->m_count < 2) {
+        TUMBLE_ERROR("Body::CreateFixture", "chain has %d vertices (never created); no fixture created",
+                     int(static_cast<const ChainShape*>(def->shape)->m_count));
         return nullptr;
     }
 

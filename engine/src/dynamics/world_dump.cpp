@@ -65,6 +65,14 @@ void DumpShape(std::string* out, const Shape* shape) {
             for (int32_t i = 0; i < chain->m_count; ++i)
                 Append(out, "    vs[%d].Set(%.9g, %.9g);\n", int(i), double(chain->m_vertices[i].x),
                        double(chain->m_vertices[i].y));
+            // A loop stores its first vertex again at the end, with ghosts that wrap around: reload it with
+            // CreateLoop over the distinct vertices so the wrap-around ghosts come back too.
+            const bool loop = chain->m_count >= 4 && chain->m_vertices[0] == chain->m_vertices[chain->m_count - 1] &&
+                              chain->m_hasPrevVertex && chain->m_prevVertex == chain->m_vertices[chain->m_count - 2];
+            if (loop) {
+                Append(out, "    ChainShape shape; shape.CreateLoop(vs, %d);\n", int(chain->m_count - 1));
+                break;
+            }
             Append(out, "    ChainShape shape; shape.CreateChain(vs, %d);\n", int(chain->m_count));
             if (chain->m_hasPrevVertex)
                 Append(out, "    shape.SetPrevVertex(Vec2(%.9g, %.9g));\n", double(chain->m_prevVertex.x),
