@@ -73,9 +73,11 @@ class AudioOut {
         if (SDL_GetQueuedAudioSize(device_) > SoundManager::sampleRate / 10 * 2) return;
         SDL_QueueAudio(device_, samples, static_cast<Uint32>(count) * 2u);
     }
-    ~AudioOut() {
+    void Close() {
         if (device_) SDL_CloseAudioDevice(device_);
+        device_ = 0;
     }
+    ~AudioOut() { Close(); }
 
   private:
     SDL_AudioDeviceID device_ = 0;
@@ -292,6 +294,8 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         }
     }
     game.reset();
+    sound.SetSink(nullptr);
+    audio.Close();
     rw.Destroy();
     SDL_Quit();
     return exitCode;
