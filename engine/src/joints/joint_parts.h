@@ -186,9 +186,4 @@ inline Vec2 ClampAccumulated(Vec2* accumulated, const Vec2& impulse, float maxLe
     return *accumulated - old;
 }
 
-/// A finite float that is >= 0.
-inline bool IsNonNegative(float x) {
-    return IsValid(x) && x >= 0.0f;
-}
-
 } // namespace tumble::joints
