@@ -195,6 +195,7 @@ kit::GameInfo LauncherInfo() {
     info.options = {{"out", kit::OptionSpec::Kind::String, "out", 0, 0, {}, "where headless demos write screenshots"}};
     info.create = [](kit::Context& context) { return std::make_unique<LauncherObjects>(context); };
     info.defaultHeadlessTicks = 1;
+    info.headlessNote = "running each program's demo headless instead";
     return info;
 }
 

@@ -162,8 +162,13 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         if (!video || invisible || !rw.Create(settings.name, settings.width, settings.height, false, error)) {
             const std::string why = error.empty() ? SDL_GetError() : error;
             const int ticks = run.ticks >= 0 ? run.ticks : info.defaultHeadlessTicks;
-            std::fprintf(stderr, "%s: no display (%s); running headless (%d ticks)%s\n", program.c_str(), why.c_str(),
-                         ticks, run.screenshots.empty() ? "; use --screenshot TICK:FILE to see frames" : "");
+            if (!info.headlessNote.empty())
+                std::fprintf(stderr, "%s: no display (%s); %s\n", program.c_str(), why.c_str(),
+                             info.headlessNote.c_str());
+            else
+                std::fprintf(stderr, "%s: no display (%s); running headless (%d ticks)%s\n", program.c_str(),
+                             why.c_str(), ticks,
+                             run.screenshots.empty() ? "; use --screenshot TICK:FILE to see frames" : "");
             SDL_QuitSubSystem(SDL_INIT_VIDEO);
             headless = true;
             if (run.keys.Events().empty() && !info.demoKeys.empty()) run.keys.Parse(info.demoKeys, error);

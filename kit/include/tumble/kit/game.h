@@ -59,6 +59,7 @@ struct GameInfo {
     std::function<std::unique_ptr<Game>(Context&)> create;
     int defaultHeadlessTicks = 600; ///< ticks of a headless run without --ticks
     std::string demoKeys;           ///< the key script used when a run falls back to headless without --keys
+    std::string headlessNote;       ///< what a fallback to headless says it does instead; "" = the default
 };
 
 /// Runs the game with argv's command line; returns the exit code (0, or 2 for bad arguments or settings).

@@ -1,0 +1,119 @@
+// Getting Started toy: keys, options and the step (the Object World; drawing is in gs_render.cpp).
+#include "gs_game.h"
+
+#include "book_art.h"
+
+#include <algorithm>
+#include <array>
+
+namespace tumble::games {
+
+namespace {
+
+// Table 5.1's two levels of each quantity (ours: the book leaves the values to the reader).
+constexpr float highDensity = 1.0f, lowDensity = 0.1f;
+constexpr float highRestitution = 0.8f, lowRestitution = 0.1f;
+
+// Keys 1 2 3 4 5 6 7 8 9 0 q w e r t y select presets 1..16.
+constexpr std::array<kit::Key, 16> presetKeys = {
+    kit::Key::Num1, kit::Key::Num2, kit::Key::Num3, kit::Key::Num4, kit::Key::Num5, kit::Key::Num6,
+    kit::Key::Num7, kit::Key::Num8, kit::Key::Num9, kit::Key::Num0, kit::Key::Q,    kit::Key::W,
+    kit::Key::E,    kit::Key::R,    kit::Key::T,    kit::Key::Y};
+
+constexpr int bookLooks = 6, ballLooks = 3;
+
+} // namespace
+
+void TablePreset(int preset, Material& ball, Material& book) {
+    const int bits = preset - 1;
+    ball.density = bits & 8 ? lowDensity : highDensity;
+    ball.restitution = bits & 4 ? lowRestitution : highRestitution;
+    book.density = bits & 2 ? lowDensity : highDensity;
+    book.restitution = bits & 1 ? lowRestitution : highRestitution;
+}
+
+GettingStartedObjects::GettingStartedObjects(kit::Context& context)
+    : context_(context), bigSmallBooks_(context.options.GetBool("big_small_books")),
+      velocityIterations_(context.options.GetInt("velocity_iterations")),
+      positionIterations_(context.options.GetInt("position_iterations")),
+      gravity_(context.options.GetFloat("gravity")) {
+    objects_ = std::make_unique<ToyObjectWorld>(static_cast<float>(context.settings.width),
+                                                static_cast<float>(context.settings.height), gravity_);
+    if (context.options.GetInt("preset") > 0) ApplyPreset(context.options.GetInt("preset"));
+}
+
+void GettingStartedObjects::KeyPressed(kit::Key key) {
+    if (key == kit::Key::Space) {
+        Drop();
+    } else if (key == kit::Key::Backspace) {
+        objects_->Clear(); // back to the start
+        drops_ = books_ = 0;
+    } else {
+        for (std::size_t i = 0; i < presetKeys.size(); ++i)
+            if (key == presetKeys[i]) ApplyPreset(static_cast<int>(i) + 1);
+    }
+}
+
+void GettingStartedObjects::Drop() {
+    if (objects_->Count() >= ToyObjectWorld::capacity) return; // the list is full: Space does nothing
+    const float w = static_cast<float>(context_.settings.width), h = static_cast<float>(context_.settings.height);
+    kit::Random& random = context_.random;
+    // Just above the top of the screen, somewhere along it and a little above (ours: so that a stream of
+    // drops does not pile onto one spot). Once the pile rises past the top of the screen, just above the
+    // pile instead, so that nothing is born inside it -- but never above the walls.
+    const float base = std::min(std::max(h, objects_->Top()) + 48.0f, 2.0f * h - 208.0f);
+    const Vec2 at(random.Uniform(48.0f, w - 48.0f), base + random.Uniform(0.0f, 160.0f));
+    if (drops_++ % 2 == 0) {
+        const float scale = bigSmallBooks_ ? (books_ % 2 == 0 ? 1.5f : 0.6f) : 1.0f; // Exercise 5.4
+        ++books_;
+        objects_->Create(ToyObject::Kind::Book, at, bookMaterial_, random.Int(0, bookLooks - 1), scale);
+    } else {
+        objects_->Create(ToyObject::Kind::Ball, at, ballMaterial_, random.Int(0, ballLooks - 1));
+    }
+}
+
+void GettingStartedObjects::ApplyPreset(int preset) {
+    preset_ = preset;
+    TablePreset(preset, ballMaterial_, bookMaterial_);
+    objects_->SetMaterial(ToyObject::Kind::Ball, ballMaterial_);
+    objects_->SetMaterial(ToyObject::Kind::Book, bookMaterial_);
+}
+
+void GettingStartedObjects::Update() {
+    objects_->Step(kit::tickSeconds, velocityIterations_, positionIterations_);
+}
+
+std::string GettingStartedObjects::State() const {
+    if (objects_->Count() == 0) return "empty";
+    return objects_->Settled() ? "settled" : "moving";
+}
+
+void GettingStartedObjects::Summary(kit::Json& summary) const {
+    summary.Set("objects", objects_->Count());
+    summary.Set("balls", objects_->Count(ToyObject::Kind::Ball));
+    summary.Set("books", objects_->Count(ToyObject::Kind::Book));
+    summary.Set("settled", objects_->Settled());
+    summary.Set("max_penetration", objects_->MaxPenetration());
+    summary.Set("escaped", objects_->Escaped());
+    summary.Set("preset", preset_);
+}
+
+kit::GameInfo GettingStartedInfo() {
+    RegisterBookArt();
+    kit::GameInfo info;
+    info.program = "getting-started";
+    info.settingsFile = TUMBLE_GAME_SETTINGS;
+    using Kind = kit::OptionSpec::Kind;
+    info.options = {
+        {"big_small_books", Kind::Bool, "0", 0, 0, {}, "Exercise 5.4: books alternately big (x1.5) and small (x0.6)"},
+        {"preset", Kind::Int, "0", 0, 16, {}, "Exercise 5.7: start with preset N of Table 5.1 (keys 1-0, q-y)"},
+        {"velocity_iterations", Kind::Int, "6", 1, 100, {}, "Exercise 5.8: Step's velocity iterations"},
+        {"position_iterations", Kind::Int, "2", 0, 100, {}, "Exercise 5.8: Step's position iterations"},
+        {"gravity", Kind::Float, "10", 0.0, 100.0, {}, "Exercise 5.8: gravity, m/s^2 downwards"},
+    };
+    info.create = [](kit::Context& context) { return std::make_unique<GettingStartedObjects>(context); };
+    info.demoKeys = "0-120:space";
+    return info;
+}
+
+} // namespace tumble::games
