@@ -130,6 +130,29 @@ TEST(GearJoint, DestroyingACoupledJointLeavesTheGearInert) {
     EXPECT_EQ(world.GetJointCount(), 0);
 }
 
+TEST(GearJoint, DestroyingTheGroundOrphansTheGearSafely) {
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+    Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
+    RevoluteJoint* j1 = Hinge(&world, ground, gear1);
+    RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+    GearJointDef gd;
+    gd.Initialize(j1, j2, 1.0f);
+    auto* gear = static_cast<GearJoint*>(world.CreateJoint(&gd));
+    StepWorld(&world, 5);
+    // Both hinges die with the ground; the gear (on gear1 and gear2) survives, orphaned and inert.
+    world.DestroyBody(ground);
+    EXPECT_EQ(world.GetJointCount(), 1);
+    EXPECT_TRUE(gear->IsOrphaned());
+    EXPECT_EQ(gear->GetJoint1(), nullptr);
+    EXPECT_EQ(gear->GetJoint2(), nullptr);
+    StepWorld(&world, 30); // the two wheels fall, uncoupled
+    EXPECT_LT(gear1->GetPosition().y, -1.0f);
+    EXPECT_NEAR(gear1->GetAngle(), 0.0f, 1e-6f);
+    // The world's destructor then frees the orphan (checked by the sanitizer build).
+}
+
 TEST(GearJoint, DestroyingABodyOrphansTheGearsOfItsJoints) {
     World world(Vec2(0.0f, -10.0f));
     Body* ground = Anchor(&world);
