@@ -102,8 +102,21 @@ TEST(GearJoint, CoupledJointsOnAMovingBodyAreSolvedThroughTheirSlots) {
     ::testing::Test::RecordProperty("moving_gear_worst_error", std::to_string(worst));
 }
 
-TEST(GearJoint, DestroyingACoupledJointLeavesTheGearInert) {
+class GoodbyeCounter : public DestructionListener {
+  public:
+    void SayGoodbye(Joint* joint) override {
+        if (joint->GetType() == e_gearJoint) ++gears;
+        ++joints;
+    }
+    void SayGoodbye(Fixture*) override {}
+    int joints = 0;
+    int gears = 0;
+};
+
+TEST(GearJoint, DestroyingACoupledJointDestroysTheGearAndSaysGoodbye) {
     World world(Vec2(0.0f, -10.0f));
+    GoodbyeCounter goodbyes;
+    world.SetDestructionListener(&goodbyes);
     Body* ground = Anchor(&world);
     Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
     Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
@@ -116,22 +129,22 @@ TEST(GearJoint, DestroyingACoupledJointLeavesTheGearInert) {
     EXPECT_EQ(GearJoint::FirstGearOf(j2), gear);
     StepWorld(&world, 10);
     world.DestroyJoint(j1);
-    EXPECT_TRUE(gear->IsOrphaned());
-    EXPECT_EQ(gear->GetJoint1(), nullptr);
-    EXPECT_EQ(gear->GetJoint2(), j2);
-    // Stepping an inert gear is safe and it no longer couples: gear1 falls freely, gear2 stays hinged.
+    EXPECT_EQ(world.GetJointCount(), 1);
+    EXPECT_EQ(goodbyes.gears, 1);
+    EXPECT_EQ(goodbyes.joints, 1) << "the explicitly destroyed hinge is not reported, the implicit gear is";
+    EXPECT_EQ(GearJoint::FirstGearOf(j2), nullptr);
+    // gear1 now falls freely, gear2 stays hinged.
     StepWorld(&world, 30);
     EXPECT_LT(gear1->GetPosition().y, -1.0f);
     EXPECT_NEAR(gear2->GetPosition().y, 0.0f, linearSlop);
-    // Destroying the gear unlinks it from the surviving joint.
-    world.DestroyJoint(gear);
-    EXPECT_EQ(GearJoint::FirstGearOf(j2), nullptr);
     world.DestroyJoint(j2);
     EXPECT_EQ(world.GetJointCount(), 0);
 }
 
-TEST(GearJoint, DestroyingTheGroundOrphansTheGearSafely) {
+TEST(GearJoint, DestroyingTheGroundDestroysTheHingesAndTheirGear) {
     World world(Vec2(0.0f, -10.0f));
+    GoodbyeCounter goodbyes;
+    world.SetDestructionListener(&goodbyes);
     Body* ground = Anchor(&world);
     Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
     Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
@@ -139,21 +152,35 @@ TEST(GearJoint, DestroyingTheGroundOrphansTheGearSafely) {
     RevoluteJoint* j2 = Hinge(&world, ground, gear2);
     GearJointDef gd;
     gd.Initialize(j1, j2, 1.0f);
-    auto* gear = static_cast<GearJoint*>(world.CreateJoint(&gd));
+    world.CreateJoint(&gd);
     StepWorld(&world, 5);
-    // Both hinges die with the ground; the gear (on gear1 and gear2) survives, orphaned and inert.
     world.DestroyBody(ground);
-    EXPECT_EQ(world.GetJointCount(), 1);
-    EXPECT_TRUE(gear->IsOrphaned());
-    EXPECT_EQ(gear->GetJoint1(), nullptr);
-    EXPECT_EQ(gear->GetJoint2(), nullptr);
+    EXPECT_EQ(world.GetJointCount(), 0);
+    EXPECT_EQ(goodbyes.joints, 3);
+    EXPECT_EQ(goodbyes.gears, 1);
     StepWorld(&world, 30); // the two wheels fall, uncoupled
     EXPECT_LT(gear1->GetPosition().y, -1.0f);
     EXPECT_NEAR(gear1->GetAngle(), 0.0f, 1e-6f);
-    // The world's destructor then frees the orphan (checked by the sanitizer build).
 }
 
-TEST(GearJoint, DestroyingABodyOrphansTheGearsOfItsJoints) {
+TEST(GearJoint, BodiesMayBeLeftForTheWorldToDeriveFromTheJoints) {
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+    Body* gear2 = Ball(&world, Vec2(3.0f, 0.0f), 1.0f, 1.0f, -1);
+    RevoluteJoint* j1 = Hinge(&world, ground, gear1);
+    RevoluteJoint* j2 = Hinge(&world, ground, gear2);
+    GearJointDef gd;
+    gd.joint1 = j1;
+    gd.joint2 = j2;
+    gd.ratio = 2.0f;
+    Joint* gear = world.CreateJoint(&gd);
+    ASSERT_NE(gear, nullptr);
+    EXPECT_EQ(gear->GetBodyA(), gear1);
+    EXPECT_EQ(gear->GetBodyB(), gear2);
+}
+
+TEST(GearJoint, DestroyingAGearedBodyDestroysTheGearAndItsHinge) {
     World world(Vec2(0.0f, -10.0f));
     Body* ground = Anchor(&world);
     Body* gear1 = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);

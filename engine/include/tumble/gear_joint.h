@@ -25,8 +25,8 @@ struct GearJointDef : public JointDef {
 };
 
 /// Couples two joints' coordinates. @warning Each of the two joints' body A should be static or at least not
-/// the other joint's geared body. When joint1 or joint2 is destroyed the gear becomes inert (GetJoint1 or
-/// GetJoint2 returns nullptr, IsOrphaned() is true) until you destroy it; see docs/joints.md.
+/// the other joint's geared body. When joint1 or joint2 is destroyed (directly or with its body) the world destroys
+/// the gear with it and tells the destruction listener. IsOrphaned() remains for gears built outside a world.
 class GearJoint : public Joint {
   public:
     Vec2 GetAnchorA() const override;

@@ -6,6 +6,7 @@
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
+#include "tumble/gear_joint.h"
 #include "tumble/timer.h"
 #include "world_scratch.h"
 
@@ -145,6 +146,14 @@ void World::DestroyBody(Body* b) {
 
 Joint* World::CreateJoint(const JointDef* def) {
     if (RefuseWhenLocked("World::CreateJoint")) return nullptr;
+    // A gear's bodies follow from its joints (each joint's body B), so a gear definition may leave them null.
+    GearJointDef gearDef;
+    if (def != nullptr && def->type == e_gearJoint && (def->bodyA == nullptr || def->bodyB == nullptr)) {
+        gearDef = *static_cast<const GearJointDef*>(def);
+        if (gearDef.joint1 != nullptr && gearDef.bodyA == nullptr) gearDef.bodyA = gearDef.joint1->GetBodyB();
+        if (gearDef.joint2 != nullptr && gearDef.bodyB == nullptr) gearDef.bodyB = gearDef.joint2->GetBodyB();
+        def = &gearDef;
+    }
     if (def == nullptr || def->bodyA == nullptr || def->bodyB == nullptr) {
         TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
         return nullptr;
@@ -206,6 +215,13 @@ void World::DestroyJoint(Joint* j) {
     if (j == nullptr) {
         TUMBLE_ERROR("World::DestroyJoint", "the joint is null; nothing destroyed");
         return;
+    }
+    // A gear couples two revolute/prismatic joints and means nothing without either: it dies with them (Box2D
+    // leaves this to the user). Implicit, so the destruction listener is told. A gear is always created after its
+    // joints, so inside DestroyBody's walk of a body's joint list it is met (and destroyed) before them.
+    while (GearJoint* gear = GearJoint::FirstGearOf(j)) {
+        if (m_destructionListener != nullptr) m_destructionListener->SayGoodbye(gear);
+        DestroyJoint(gear);
     }
     const bool collideConnected = j->m_collideConnected;
 
