@@ -27,5 +27,6 @@ target_compile_definitions(tumble_kit PRIVATE
     TUMBLE_KIT_BOLD_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf")
 # Painting the sprites is millions of pixel shader calls: optimise those files in debug builds too, so that
 # debug and sanitizer runs of the screenshot tests stay fast (they are still instrumented).
-set_source_files_properties(src/canvas.cpp src/art_pool.cpp src/art_toy.cpp src/art_misc.cpp src/synth.cpp
+set_source_files_properties(src/canvas.cpp src/art_pool.cpp src/art_toy.cpp src/art_misc.cpp src/art_cannon.cpp
+    src/synth.cpp
     PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")

@@ -15,6 +15,7 @@ std::map<std::string, Painter, std::less<>>& Registry() {
         RegisterPoolPainters(r);
         RegisterToyPainters(r);
         RegisterMiscPainters(r);
+        RegisterCannonPainters(r);
         return r;
     }();
     return registry;

@@ -2,8 +2,9 @@
 // the painter of each sprite (`art=`). The kit's own painters cover the book's games; a game may register
 // more before it runs.
 //
-// Painters: pooltable, ball (shiny, `color`), cueball, eightball, ghostball, arrow, shinyball, woodcircle,
-// stick, spring, woodiehead, wallpaper (the toy's room), panel (the launcher's), star.
+// Painters: pooltable, ball (shiny, `color`), cueball, eightball, ghostball, ballshadow, arrow, wallpaper (the
+// toy's room), shinyball, woodcircle, stick, spring, woodiehead, panel (the launcher's), star, disc, and for
+// Part II book (`color` cover), cannonball, wheel, barrel, mount, thermometer, needle, stopwatch, sky.
 #pragma once
 
 #include <tumble/kit/canvas.h>
