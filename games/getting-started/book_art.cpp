@@ -20,8 +20,8 @@ Canvas Book(const kit::ArtRequest& request) {
     Canvas c(w, h);
     const Color cover = request.hasColor ? request.color : Color{178, 40, 36, 255};
     const float fw = static_cast<float>(w), fh = static_cast<float>(h);
-    c.FillRoundedRect(0.0f, 0.0f, fw, fh, 3.0f, kit::Shade(cover, 0.45f)); // outline
-    c.FillRect(fw - 7.0f, 3.0f, fw - 1.5f, fh - 3.0f, Color{236, 226, 196, 255});  // page edges
+    c.FillRoundedRect(0.0f, 0.0f, fw, fh, 3.0f, kit::Shade(cover, 0.45f));        // outline
+    c.FillRect(fw - 7.0f, 3.0f, fw - 1.5f, fh - 3.0f, Color{236, 226, 196, 255}); // page edges
     for (float y = 5.0f; y < fh - 4.0f; y += 3.0f)
         c.FillRect(fw - 7.0f, y, fw - 1.5f, y + 0.7f, Color{196, 184, 150, 255});
     c.ShadeRect(1, 1, w - 6, h - 1, [&](float x, float y) {

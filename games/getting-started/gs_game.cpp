@@ -15,10 +15,10 @@ constexpr float highDensity = 1.0f, lowDensity = 0.1f;
 constexpr float highRestitution = 0.8f, lowRestitution = 0.1f;
 
 // Keys 1 2 3 4 5 6 7 8 9 0 q w e r t y select presets 1..16.
-constexpr std::array<kit::Key, 16> presetKeys = {
-    kit::Key::Num1, kit::Key::Num2, kit::Key::Num3, kit::Key::Num4, kit::Key::Num5, kit::Key::Num6,
-    kit::Key::Num7, kit::Key::Num8, kit::Key::Num9, kit::Key::Num0, kit::Key::Q,    kit::Key::W,
-    kit::Key::E,    kit::Key::R,    kit::Key::T,    kit::Key::Y};
+constexpr std::array<kit::Key, 16> presetKeys = {kit::Key::Num1, kit::Key::Num2, kit::Key::Num3, kit::Key::Num4,
+                                                 kit::Key::Num5, kit::Key::Num6, kit::Key::Num7, kit::Key::Num8,
+                                                 kit::Key::Num9, kit::Key::Num0, kit::Key::Q,    kit::Key::W,
+                                                 kit::Key::E,    kit::Key::R,    kit::Key::T,    kit::Key::Y};
 
 constexpr int bookLooks = 6, ballLooks = 3;
 

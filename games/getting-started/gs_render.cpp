@@ -16,8 +16,8 @@ void GettingStartedObjects::Draw(kit::RenderWorld& render) {
     }
 
     kit::TextStyle hud{20.0f, {255, 255, 255, 240}, kit::Align::Left, true, true};
-    std::string status = "Objects: " + std::to_string(objects_->Count()) + " / " +
-                         std::to_string(ToyObjectWorld::capacity);
+    std::string status =
+        "Objects: " + std::to_string(objects_->Count()) + " / " + std::to_string(ToyObjectWorld::capacity);
     if (objects_->Count() >= ToyObjectWorld::capacity) status += "  (full)";
     render.DrawTextTop(status, {20.0f, 14.0f}, hud);
     if (preset_ > 0) {
