@@ -8,3 +8,9 @@ if(TARGET tumble_game_pool AND TARGET tumble_game_ballspring AND TARGET tumble_g
         TUMBLE_GAMES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/games"
         TUMBLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 endif()
+# The Part II programs (getting_started_test.cpp, cannon_test.cpp, cannon_stars_test.cpp, manifold_experiment_test.cpp).
+foreach(lib tumble_game_getting_started tumble_game_cannon tumble_game_cannon_stars tumble_game_manifold_experiment)
+    if(TARGET tumble_games_tests AND TARGET ${lib})
+        target_link_libraries(tumble_games_tests PRIVATE ${lib})
+    endif()
+endforeach()

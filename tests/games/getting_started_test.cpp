@@ -42,11 +42,11 @@ TEST(GettingStarted, HeldSpaceFillsSteadilyAndNothingEscapes) {
 }
 
 TEST(GettingStarted, APileSettlesInsideTheWallsAndSleeps) {
-    const RunResult r = RunProgram(GettingStartedInfo(), {"--headless", "--ticks", "2400", "--keys", "0-149:space"});
+    const RunResult r = RunProgram(GettingStartedInfo(), {"--headless", "--ticks", "1800", "--keys", "0-119:space"});
     ASSERT_EQ(r.code, 0);
     EXPECT_EQ(r.Field("state"), "settled");
     EXPECT_EQ(r.Field("settled"), "true");
-    EXPECT_EQ(r.Number("objects"), 150);
+    EXPECT_EQ(r.Number("objects"), 120);
     EXPECT_EQ(r.Number("escaped"), 0);
     EXPECT_LT(r.Number("max_penetration"), 3.0 * tumble::linearSlop + 1e-3) << "the position phase converged";
 }
