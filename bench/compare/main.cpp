@@ -1,0 +1,332 @@
+// bench-compare: spec/bench.md's scenes built in Tumble, Box2D 2.4.1 and Chipmunk 7, stepped with equal
+// settings in one run; prints a table and a CSV (and writes them to files with --out). Times are the thread's
+// CPU time (the machine is shared, so wall clock is printed but not used for ratios), the first step of each
+// run excluded, median over the runs; the engines take turns within each run so that load changes hit all.
+//
+//   bench-compare [--scene NAME[,NAME...]] [--runs N] [--steps N] [--engines tumble,box2d,chipmunk]
+//                 [--scaling] [--scaling-only] [--scaling-steps N] [--scaling-max N] [--small] [--no-sleep]
+//                 [--out PREFIX]
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "box2d_scene.h"
+#include "chipmunk_scene.h"
+#include "runner.h"
+#include "scene.h"
+#include "tumble_scenes.h"
+
+namespace tb = tumble::bench;
+
+namespace {
+
+struct Options {
+    std::vector<std::string> scenes;
+    std::vector<std::string> engines = {"tumble", "box2d", "chipmunk"};
+    int runs = 3;
+    int steps = 0; // 0: each scene's own count
+    bool scaling = false;
+    bool scalingOnly = false;
+    int scalingSteps = 300;
+    int scalingMax = 16000;
+    bool small = false;
+    bool sleep = true;
+    std::string out;
+};
+
+std::vector<std::string> Split(const std::string& s) {
+    std::vector<std::string> parts;
+    std::stringstream in(s);
+    std::string part;
+    while (std::getline(in, part, ','))
+        if (!part.empty()) parts.push_back(part);
+    return parts;
+}
+
+double Now(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+double Median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return (n % 2 == 1) ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::unique_ptr<tb::SceneRunner> MakeRunner(const std::string& engine, const tb::Scene& scene,
+                                            const tb::StepSettings& settings) {
+    if (engine == "tumble") return std::make_unique<tb::TumbleRunner>(scene, settings);
+    if (engine == "box2d") return std::make_unique<tb::Box2DRunner>(scene, settings);
+    if (engine == "chipmunk") return std::make_unique<tb::ChipmunkRunner>(scene, settings);
+    return nullptr;
+}
+
+struct Result {
+    std::string scene;
+    std::string engine;
+    int bodies = 0;
+    int joints = 0;
+    int timedSteps = 0;
+    int runs = 0;
+    double cpuMs = 0.0;  // median total CPU time of the timed steps
+    double wallMs = 0.0; // median total wall time
+    double speedVsBox2D = 0.0;
+    tb::Quality quality;
+};
+
+// One run of one scene in one engine: build, one untimed step, then the timed steps (quality sampled every 10
+// steps outside the timing).
+void RunOnce(const std::string& engine, const tb::Scene& scene, const tb::StepSettings& settings, int steps,
+             double* cpuMs, double* wallMs, tb::Quality* quality, std::string* engineName) {
+    std::unique_ptr<tb::SceneRunner> runner = MakeRunner(engine, scene, settings);
+    *engineName = runner->Engine();
+    runner->Build();
+    runner->Step();
+    double cpu = 0.0, wall = 0.0;
+    for (int i = 1; i < steps; ++i) {
+        const double c0 = Now(CLOCK_THREAD_CPUTIME_ID);
+        const double w0 = Now(CLOCK_MONOTONIC);
+        runner->Step();
+        cpu += Now(CLOCK_THREAD_CPUTIME_ID) - c0;
+        wall += Now(CLOCK_MONOTONIC) - w0;
+        if (i % 10 == 0) runner->Sample();
+    }
+    *cpuMs = cpu;
+    *wallMs = wall;
+    *quality = runner->Finish();
+}
+
+std::vector<Result> RunScene(const tb::Scene& scene, const Options& opt, const tb::StepSettings& settings, int steps,
+                             int runs) {
+    std::vector<Result> results(opt.engines.size());
+    std::vector<std::vector<double>> cpu(opt.engines.size()), wall(opt.engines.size());
+    for (int r = 0; r < runs; ++r) {
+        for (std::size_t e = 0; e < opt.engines.size(); ++e) {
+            double c = 0.0, w = 0.0;
+            std::string name;
+            RunOnce(opt.engines[e], scene, settings, steps, &c, &w, &results[e].quality, &name);
+            cpu[e].push_back(c);
+            wall[e].push_back(w);
+            results[e].engine = name;
+            std::fprintf(stderr, "  %-14s %-16s run %d: %9.1f ms CPU, %9.1f ms wall\n", scene.name.c_str(),
+                         name.c_str(), r + 1, c, w);
+        }
+    }
+    double box2d = 0.0;
+    for (std::size_t e = 0; e < opt.engines.size(); ++e) {
+        Result& res = results[e];
+        res.scene = scene.name;
+        res.bodies = static_cast<int>(scene.bodies.size());
+        res.joints = static_cast<int>(scene.joints.size());
+        res.timedSteps = steps - 1;
+        res.runs = runs;
+        res.cpuMs = Median(cpu[e]);
+        res.wallMs = Median(wall[e]);
+        if (opt.engines[e] == "box2d") box2d = res.cpuMs;
+    }
+    for (Result& res : results)
+        res.speedVsBox2D = (box2d > 0.0 && res.cpuMs > 0.0) ? box2d / res.cpuMs : 0.0;
+    return results;
+}
+
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+    char buffer[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof(buffer), format, args);
+    va_end(args);
+    return buffer;
+}
+
+std::string Metric(bool shown, float value) {
+    return shown ? Format("%.4f", static_cast<double>(value)) : "-";
+}
+
+std::string Table(const std::vector<Result>& results) {
+    std::string t;
+    t += "| scene | engine | bodies | steps | CPU total (ms) | ms/step | Box2D / engine | top drift (m) | max "
+         "penetration (m) | max joint gap (m) | left world / NaN | awake at end |\n";
+    t += "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const Result& r : results) {
+        const tb::Scene recipe = tb::MakeScene(r.scene, true); // flags only
+        t += Format("| %s | %s | %d | %d | %.1f | %.3f | %.2f× | %s | %s | %s | %d / %d | %d |\n", r.scene.c_str(),
+                    r.engine.c_str(), r.quality.bodies, r.timedSteps, r.cpuMs, r.cpuMs / r.timedSteps, r.speedVsBox2D,
+                    Metric(recipe.reportDrift, r.quality.maxDrift).c_str(),
+                    Metric(recipe.reportPenetration, r.quality.maxPenetration).c_str(),
+                    Metric(recipe.reportJoints, r.quality.maxJointSeparation).c_str(), r.quality.outside,
+                    r.quality.nonFinite, r.quality.awake);
+    }
+    return t;
+}
+
+std::string Csv(const std::vector<Result>& results) {
+    std::string c = "scene,engine,bodies,joints,timed_steps,runs,cpu_total_ms,cpu_ms_per_step,wall_total_ms,"
+                    "box2d_over_engine,top_drift_m,max_penetration_m,max_joint_separation_m,left_world,nonfinite,"
+                    "awake_end\n";
+    for (const Result& r : results)
+        c += Format("%s,%s,%d,%d,%d,%d,%.3f,%.5f,%.3f,%.4f,%.5f,%.5f,%.5f,%d,%d,%d\n", r.scene.c_str(),
+                    r.engine.c_str(), r.quality.bodies, r.joints, r.timedSteps, r.runs, r.cpuMs, r.cpuMs / r.timedSteps,
+                    r.wallMs, r.speedVsBox2D, static_cast<double>(r.quality.maxDrift),
+                    static_cast<double>(r.quality.maxPenetration), static_cast<double>(r.quality.maxJointSeparation),
+                    r.quality.outside, r.quality.nonFinite, r.quality.awake);
+    return c;
+}
+
+std::string ScalingTable(const std::vector<Result>& results, const std::vector<std::string>& engines) {
+    std::string t = "| boxes |";
+    std::string sep = "| ---: |";
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+        t += " " + results[e].engine + " (ms/step) |";
+        sep += " ---: |";
+    }
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+        if (engines[e] != "box2d") {
+            t += " Box2D / " + results[e].engine + " |";
+            sep += " ---: |";
+        }
+    }
+    t += "\n" + sep + "\n";
+    for (std::size_t i = 0; i + engines.size() <= results.size(); i += engines.size()) {
+        t += Format("| %d |", results[i].bodies - 1);
+        for (std::size_t e = 0; e < engines.size(); ++e)
+            t += Format(" %.3f |", results[i + e].cpuMs / results[i + e].timedSteps);
+        for (std::size_t e = 0; e < engines.size(); ++e)
+            if (engines[e] != "box2d") t += Format(" %.2f× |", results[i + e].speedVsBox2D);
+        t += "\n";
+    }
+    return t;
+}
+
+bool WriteFile(const std::string& path, const std::string& text) {
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) {
+        std::fprintf(stderr, "bench-compare: cannot write %s\n", path.c_str());
+        return false;
+    }
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return true;
+}
+
+bool ParseInt(const char* text, int* out) {
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || v <= 0 || v > 100000000) return false;
+    *out = static_cast<int>(v);
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options opt;
+    std::string command = "bench-compare";
+    for (int i = 1; i < argc; ++i)
+        command += std::string(" ") + argv[i];
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const bool hasValue = i + 1 < argc;
+        bool ok = true;
+        if (arg == "--scene" && hasValue)
+            opt.scenes = Split(argv[++i]);
+        else if (arg == "--engines" && hasValue)
+            opt.engines = Split(argv[++i]);
+        else if (arg == "--runs" && hasValue)
+            ok = ParseInt(argv[++i], &opt.runs);
+        else if (arg == "--steps" && hasValue)
+            ok = ParseInt(argv[++i], &opt.steps);
+        else if (arg == "--scaling-steps" && hasValue)
+            ok = ParseInt(argv[++i], &opt.scalingSteps);
+        else if (arg == "--scaling-max" && hasValue)
+            ok = ParseInt(argv[++i], &opt.scalingMax);
+        else if (arg == "--out" && hasValue)
+            opt.out = argv[++i];
+        else if (arg == "--scaling")
+            opt.scaling = true;
+        else if (arg == "--scaling-only")
+            opt.scaling = opt.scalingOnly = true;
+        else if (arg == "--small")
+            opt.small = true;
+        else if (arg == "--no-sleep")
+            opt.sleep = false;
+        else
+            ok = false;
+        if (!ok) {
+            std::fprintf(stderr, "usage: bench-compare [--scene NAME[,NAME...]] [--runs N] [--steps N] "
+                                 "[--engines tumble,box2d,chipmunk] [--scaling] [--scaling-only] [--scaling-steps N] "
+                                 "[--scaling-max N] [--small] [--no-sleep] [--out PREFIX]\nscenes:");
+            for (const std::string& n : tb::SceneNames())
+                std::fprintf(stderr, " %s", n.c_str());
+            std::fprintf(stderr, "\n");
+            return 2;
+        }
+    }
+    if (opt.scenes.empty() || (opt.scenes.size() == 1 && opt.scenes[0] == "all")) opt.scenes = tb::SceneNames();
+    for (const std::string& e : opt.engines) {
+        if (e != "tumble" && e != "box2d" && e != "chipmunk") {
+            std::fprintf(stderr, "bench-compare: unknown engine '%s' (tumble, box2d, chipmunk)\n", e.c_str());
+            return 2;
+        }
+    }
+
+    tb::StepSettings settings;
+    settings.allowSleep = opt.sleep;
+    std::string header;
+    header += "# " + command + "\n";
+    header += Format("# settings: %.0f Hz; Tumble and Box2D %d velocity / %d position iterations; Chipmunk %d "
+                     "iterations, slop 0.005 m; sleeping %s; continuous: Tumble and Box2D on (dynamic vs static, "
+                     "their default), Chipmunk none\n",
+                     1.0 / static_cast<double>(settings.timeStep), settings.velocityIterations,
+                     settings.positionIterations, tb::ChipmunkRunner::iterations, opt.sleep ? "on" : "off");
+    header += "# times: thread CPU time of all steps but the first, median of the runs\n";
+
+    std::vector<Result> all;
+    if (!opt.scalingOnly) {
+        for (const std::string& name : opt.scenes) {
+            const tb::Scene scene = tb::MakeScene(name, opt.small);
+            if (scene.bodies.empty()) {
+                std::fprintf(stderr, "bench-compare: unknown scene '%s'\n", name.c_str());
+                return 2;
+            }
+            const int steps = std::max(2, opt.steps > 0 ? std::min(opt.steps, scene.steps) : scene.steps);
+            std::vector<Result> r = RunScene(scene, opt, settings, steps, opt.runs);
+            all.insert(all.end(), r.begin(), r.end());
+        }
+    }
+    std::string text = header + "\n";
+    std::string csv = all.empty() ? std::string() : Csv(all);
+    if (!all.empty()) text += Table(all);
+
+    if (opt.scaling) {
+        std::vector<Result> scaling;
+        for (int n = 1000; n <= opt.scalingMax; n *= 2) {
+            const tb::Scene rain = tb::MakeRain(n, opt.scalingSteps);
+            std::vector<Result> r = RunScene(rain, opt, settings, rain.steps, opt.runs);
+            scaling.insert(scaling.end(), r.begin(), r.end());
+        }
+        text +=
+            Format("\nScaling: boxes raining into a container, %d steps, ms/step of CPU time\n\n", opt.scalingSteps);
+        text += ScalingTable(scaling, opt.engines);
+        csv += (csv.empty() ? Csv(scaling) : Csv(scaling).substr(Csv(scaling).find('\n') + 1));
+    }
+
+    std::fputs(text.c_str(), stdout);
+    std::fputs("\n", stdout);
+    std::fputs(csv.c_str(), stdout);
+    if (!opt.out.empty()) {
+        if (!WriteFile(opt.out + ".txt", text) || !WriteFile(opt.out + ".csv", csv)) return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,149 @@
+#include "tumble_scenes.h"
+
+#include <algorithm>
+
+#include "tumble/chain_shape.h"
+#include "tumble/circle_shape.h"
+#include "tumble/contact.h"
+#include "tumble/edge_shape.h"
+#include "tumble/fixture.h"
+#include "tumble/polygon_shape.h"
+#include "tumble/revolute_joint.h"
+
+namespace tumble::bench {
+namespace {
+
+Vec2 ToVec2(const Point& p) {
+    return Vec2(p.x, p.y);
+}
+
+void AddFixture(Body* body, const ShapeDesc& s) {
+    FixtureDef fd;
+    fd.density = s.density;
+    fd.friction = s.friction;
+    fd.restitution = s.restitution;
+    fd.filter.categoryBits = s.category;
+    fd.filter.maskBits = s.mask;
+    fd.filter.groupIndex = s.group;
+    PolygonShape polygon;
+    CircleShape circle;
+    EdgeShape edge;
+    ChainShape chain;
+    std::vector<Vec2> points;
+    for (const Point& p : s.points)
+        points.push_back(ToVec2(p));
+    switch (s.kind) {
+        case ShapeKind::box:
+            polygon.SetAsBox(s.hx, s.hy, ToVec2(s.center), s.angle);
+            fd.shape = &polygon;
+            break;
+        case ShapeKind::polygon:
+            polygon.Set(points.data(), static_cast<int32_t>(points.size()));
+            fd.shape = &polygon;
+            break;
+        case ShapeKind::circle:
+            circle.m_radius = s.radius;
+            circle.m_p = ToVec2(s.center);
+            fd.shape = &circle;
+            break;
+        case ShapeKind::segment:
+            edge.Set(points[0], points[1]);
+            fd.shape = &edge;
+            break;
+        case ShapeKind::loop:
+            chain.CreateLoop(points.data(), static_cast<int32_t>(points.size()));
+            fd.shape = &chain;
+            break;
+    }
+    body->CreateFixture(&fd);
+}
+
+} // namespace
+
+Body* BuildBody(World* world, const Scene& scene, int32_t index) {
+    const BodyDesc& b = scene.bodies[static_cast<std::size_t>(index)];
+    BodyDef bd;
+    bd.type = (b.kind == BodyKind::dynamic) ? dynamicBody : staticBody;
+    bd.position = ToVec2(b.position);
+    bd.angle = b.angle;
+    bd.linearVelocity = ToVec2(b.velocity);
+    bd.angularVelocity = b.angularVelocity;
+    bd.awake = b.awake;
+    bd.allowSleep = b.allowSleep;
+    Body* body = world->CreateBody(&bd);
+    for (int32_t i = 0; i < b.shapeCount; ++i)
+        AddFixture(body, scene.shapes[static_cast<std::size_t>(b.firstShape + i)]);
+    return body;
+}
+
+Joint* BuildJoint(World* world, const Scene& scene, int32_t index, const std::vector<Body*>& bodies) {
+    const JointDesc& j = scene.joints[static_cast<std::size_t>(index)];
+    RevoluteJointDef jd;
+    jd.Initialize(bodies[static_cast<std::size_t>(j.bodyA)], bodies[static_cast<std::size_t>(j.bodyB)],
+                  ToVec2(j.anchor));
+    jd.enableMotor = j.enableMotor;
+    jd.motorSpeed = j.motorSpeed;
+    jd.maxMotorTorque = j.maxMotorTorque;
+    return world->CreateJoint(&jd);
+}
+
+std::vector<Body*> BuildScene(World* world, const Scene& scene) {
+    std::vector<Body*> bodies(scene.bodies.size(), nullptr);
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+        if (scene.bodies[i].spawnStep <= 0) bodies[i] = BuildBody(world, scene, static_cast<int32_t>(i));
+    for (std::size_t j = 0; j < scene.joints.size(); ++j)
+        BuildJoint(world, scene, static_cast<int32_t>(j), bodies);
+    return bodies;
+}
+
+TumbleRunner::TumbleRunner(const Scene& scene, const StepSettings& settings)
+    : SceneRunner(scene, settings), m_world(std::make_unique<World>(ToVec2(scene.gravity))),
+      m_bodies(scene.bodies.size(), nullptr) {
+    m_world->SetAllowSleeping(settings.allowSleep);
+}
+
+void TumbleRunner::CreateBody(int32_t index) {
+    m_bodies[static_cast<std::size_t>(index)] = BuildBody(m_world.get(), m_scene, index);
+}
+
+void TumbleRunner::CreateJoint(int32_t index) {
+    BuildJoint(m_world.get(), m_scene, index, m_bodies);
+}
+
+void TumbleRunner::StepWorld() {
+    m_world->Step(m_settings.timeStep, m_settings.velocityIterations, m_settings.positionIterations);
+}
+
+Point TumbleRunner::Position(int32_t index) const {
+    const Vec2 p = m_bodies[static_cast<std::size_t>(index)]->GetPosition();
+    return {p.x, p.y};
+}
+
+float TumbleRunner::Angle(int32_t index) const {
+    return m_bodies[static_cast<std::size_t>(index)]->GetAngle();
+}
+
+bool TumbleRunner::IsAwake(int32_t index) const {
+    return m_bodies[static_cast<std::size_t>(index)]->IsAwake();
+}
+
+float TumbleRunner::LargestPenetration() const {
+    float largest = 0.0f;
+    for (const Contact* c = m_world->GetContactList(); c != nullptr; c = c->GetNext()) {
+        if (!c->IsTouching()) continue;
+        WorldManifold wm;
+        c->GetWorldManifold(&wm);
+        for (int32_t i = 0; i < c->GetManifold()->pointCount; ++i)
+            largest = std::max(largest, -wm.separations[i]);
+    }
+    return largest;
+}
+
+float TumbleRunner::LargestJointSeparation() const {
+    float largest = 0.0f;
+    for (const Joint* j = m_world->GetJointList(); j != nullptr; j = j->GetNext())
+        largest = std::max(largest, Distance(j->GetAnchorA(), j->GetAnchorB()));
+    return largest;
+}
+
+} // namespace tumble::bench
