@@ -134,8 +134,10 @@ int LauncherObjects::RunDemos(const std::string& outDir) {
     }
     std::printf("tumble: no window, so each program runs its scripted demo headless.\n");
     int failures = 0;
+    const std::string only = "," + context_.options.GetString("only") + ",";
     for (const Item& item : items_) {
         const CatalogueEntry& e = *item.entry;
+        if (only != ",all," && only.find("," + e.program + ",") == std::string::npos) continue;
         if (item.path.empty()) {
             std::printf("  %-20s not built yet\n", e.program.c_str());
             continue;
@@ -192,7 +194,10 @@ kit::GameInfo LauncherInfo() {
     kit::GameInfo info;
     info.program = "tumble";
     info.settingsFile = TUMBLE_GAME_SETTINGS;
-    info.options = {{"out", kit::OptionSpec::Kind::String, "out", 0, 0, {}, "where headless demos write screenshots"}};
+    info.options = {
+        {"out", kit::OptionSpec::Kind::String, "out", 0, 0, {}, "where headless demos write screenshots"},
+        {"only", kit::OptionSpec::Kind::String, "all", 0, 0, {}, "comma-separated programs whose demos to run"},
+    };
     info.create = [](kit::Context& context) { return std::make_unique<LauncherObjects>(context); };
     info.defaultHeadlessTicks = 1;
     info.headlessNote = "running each program's demo headless instead";

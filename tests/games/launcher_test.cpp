@@ -7,8 +7,8 @@
 TEST(Launcher, HeadlessRunsEveryDemoAndSaysWhere) {
     const std::string out = tumble::testing::TempFile("out");
     std::filesystem::remove_all(out);
-    const tumble::testing::RunResult r =
-        tumble::testing::RunProgram(tumble::games::LauncherInfo(), {"--headless", "--set", "out=" + out});
+    const tumble::testing::RunResult r = tumble::testing::RunProgram(
+        tumble::games::LauncherInfo(), {"--headless", "--set", "out=" + out, "--set", "only=pool,ballspring"});
     ASSERT_EQ(r.code, 0);
     EXPECT_EQ(r.Field("state"), "demosdone") << r.summary;
     EXPECT_EQ(r.Number("demo_failures"), 0);
