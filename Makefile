@@ -3,7 +3,7 @@ PRESET ?= release
 BUILD_DIR = build/$(PRESET)
 JOBS ?= $(shell nproc)
 
-.PHONY: run test deps build test-asan test-clang bench format format-check clean
+.PHONY: run test deps build test-asan test-clang bench bench-micro format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -24,8 +24,18 @@ test-clang:
 run: build
 	@$(BUILD_DIR)/bin/tumble
 
+# Side by side against Box2D 2.4.1 and Chipmunk 7 (spec/bench.md): every scene but the spinner, 3 runs of each
+# scene's first 120 steps (minutes on a 2-core machine). `make bench SCENE=large_pyramid` runs one scene,
+# SCENE=all adds the spinner, STEPS=0 runs each scene's full count, BENCH_ARGS="--scaling --out prefix" more.
+SCENE ?=
+RUNS ?= 3
+STEPS ?= 120
 bench: build
-	@for b in $(BUILD_DIR)/bin/bench-*; do echo "== $$b"; $$b; done
+	@$(BUILD_DIR)/bin/bench-compare $(if $(SCENE),--scene $(SCENE)) --runs $(RUNS) $(if $(filter-out 0,$(STEPS)),--steps $(STEPS)) $(BENCH_ARGS)
+
+# The Google Benchmark micro-benchmarks (bench/micro/).
+bench-micro: build
+	@for b in $(BUILD_DIR)/bin/bench-*; do [ "$$b" = "$(BUILD_DIR)/bin/bench-compare" ] && continue; echo "== $$b"; $$b; done
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -3,7 +3,7 @@
 // CPU time (the machine is shared, so wall clock is printed but not used for ratios), the first step of each
 // run excluded, median over the runs; the engines take turns within each run so that load changes hit all.
 //
-//   bench-compare [--scene NAME[,NAME...]] [--runs N] [--steps N] [--engines tumble,box2d,chipmunk]
+//   bench-compare [--scene NAME[,NAME...]|all] [--runs N] [--steps N] [--engines tumble,box2d,chipmunk]
 //                 [--scaling] [--scaling-only] [--scaling-steps N] [--scaling-max N] [--small] [--no-sleep]
 //                 [--out PREFIX]
 #include <algorithm>
@@ -273,7 +273,14 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (opt.scenes.empty() || (opt.scenes.size() == 1 && opt.scenes[0] == "all")) opt.scenes = tb::SceneNames();
+    if (opt.scenes.size() == 1 && opt.scenes[0] == "all") {
+        opt.scenes = tb::SceneNames();
+    } else if (opt.scenes.empty()) {
+        // The default leaves out the spinner: its paddle (tip speed 100 m/s) flings bodies into the container
+        // and the time-of-impact loops of Box2D 2.4 and Tumble take seconds per step (docs/benchmarks.md).
+        for (const std::string& n : tb::SceneNames())
+            if (n != "spinner") opt.scenes.push_back(n);
+    }
     for (const std::string& e : opt.engines) {
         if (e != "tumble" && e != "box2d" && e != "chipmunk") {
             std::fprintf(stderr, "bench-compare: unknown engine '%s' (tumble, box2d, chipmunk)\n", e.c_str());
@@ -295,12 +302,17 @@ int main(int argc, char** argv) {
     std::vector<Result> all;
     if (!opt.scalingOnly) {
         for (const std::string& name : opt.scenes) {
-            const tb::Scene scene = tb::MakeScene(name, opt.small);
+            tb::Scene scene = tb::MakeScene(name, opt.small);
             if (scene.bodies.empty()) {
                 std::fprintf(stderr, "bench-compare: unknown scene '%s'\n", name.c_str());
                 return 2;
             }
             const int steps = std::max(2, opt.steps > 0 ? std::min(opt.steps, scene.steps) : scene.steps);
+            if (steps < scene.steps) {
+                // A shortened run measures drift over its second half.
+                scene.driftFromStep = std::min(scene.driftFromStep, steps / 2);
+                if (scene.driftStep >= steps) scene.driftStep = 0;
+            }
             std::vector<Result> r = RunScene(scene, opt, settings, steps, opt.runs);
             all.insert(all.end(), r.begin(), r.end());
         }
