@@ -1,42 +1,20 @@
-// No heap allocation in Step once the world has warmed up (STYLE.md point 6): counted by replacing the global
-// operator new of this test program.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// No heap allocation in Step once the world has warmed up (STYLE.md point 6): counted by
+// tests/support/heap_counter.
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "heap_counter.h"
 #include "scenes.h"
-
-namespace {
-std::atomic<long> allocations{0};
-} // namespace
-
-void* operator new(std::size_t size) {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
-
 namespace tumble {
 namespace {
+
+TEST(Allocation, TheCounterSeesOperatorNew) {
+    const long before = tumble::testing::HeapAllocationCount();
+    auto* probe = new std::vector<int>(16);
+    delete probe;
+    EXPECT_EQ(tumble::testing::HeapAllocationCount() - before, 2) << "the vector object and its buffer";
+}
 
 TEST(Allocation, WarmStepAllocatesNothing) {
     World world(Vec2(0.0f, -10.0f));
@@ -56,10 +34,10 @@ TEST(Allocation, WarmStepAllocatesNothing) {
     world.SetContactListener(&listener);
     scenes::Run(&world, 240);
 
-    const long before = allocations.load();
+    const long before = tumble::testing::HeapAllocationCount();
     const int eventsBefore = listener.events;
     scenes::Run(&world, 120);
-    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_EQ(tumble::testing::HeapAllocationCount() - before, 0);
     EXPECT_GT(listener.events, eventsBefore); // contacts did come and go meanwhile
 }
 

@@ -1,11 +1,8 @@
 // No heap allocation in the joints' solver hooks: a warmed-up world full of joints of every type steps without
-// calling operator new (counted by replacing the global operator new of this test program).
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+// calling operator new (counted by tests/support/heap_counter).
 #include <gtest/gtest.h>
 
+#include "heap_counter.h"
 #include "joint_scenes.h"
 #include "tumble/distance_joint.h"
 #include "tumble/friction_joint.h"
@@ -18,33 +15,6 @@
 #include "tumble/rope_joint.h"
 #include "tumble/weld_joint.h"
 #include "tumble/wheel_joint.h"
-
-namespace {
-std::atomic<long> allocations{0};
-} // namespace
-
-void* operator new(std::size_t size) {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace tumble {
 namespace {
@@ -116,12 +86,12 @@ TEST(JointAllocation, WarmStepWithEveryJointTypeAllocatesNothing) {
     ASSERT_EQ(world.GetJointCount(), 10 + 3 + 1 + 3 + 3 + 1 + 1 + 1);
 
     StepWorld(&world, 120);
-    const long before = allocations.load();
+    const long before = tumble::testing::HeapAllocationCount();
     for (int i = 0; i < 120; ++i) {
         mouse->SetTarget(Vec2(28.0f + 0.01f * static_cast<float>(i), 3.0f));
         world.Step(timeStep, velocityIterations, positionIterations);
     }
-    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_EQ(tumble::testing::HeapAllocationCount() - before, 0);
 }
 
 } // namespace
