@@ -1,7 +1,5 @@
 // No heap allocation in Step once the world has warmed up (STYLE.md point 6): counted by
 // tests/support/heap_counter.
-#include <vector>
-
 #include <gtest/gtest.h>
 
 #include "heap_counter.h"
@@ -11,9 +9,10 @@ namespace {
 
 TEST(Allocation, TheCounterSeesOperatorNew) {
     const long before = tumble::testing::HeapAllocationCount();
-    auto* probe = new std::vector<int>(16);
-    delete probe;
-    EXPECT_EQ(tumble::testing::HeapAllocationCount() - before, 2) << "the vector object and its buffer";
+    // A call of the function itself: new-expressions may be merged or elided by the compiler.
+    void* probe = ::operator new(16);
+    ::operator delete(probe);
+    EXPECT_EQ(tumble::testing::HeapAllocationCount() - before, 1);
 }
 
 TEST(Allocation, WarmStepAllocatesNothing) {
