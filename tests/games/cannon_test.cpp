@@ -98,3 +98,26 @@ TEST(Cannon, EveryOptionRunsSixHundredTicks) {
     EXPECT_EQ(level.Number("books"), 18 + 9) << "a second tower of six layers";
     EXPECT_EQ(Cannon({"--set", "level=0"}).code, 2);
 }
+
+TEST(Cannon, DrivingOffTheLedgeAndFiringExplodesTheCannon) {
+    Harness h(CannonInfo());
+    auto game = CannonInfo().create(*h.context);
+    auto& cannon = static_cast<CannonGame&>(*game);
+    // Drive right (the motors stay on without holding the key): at 32 px/s the cannon leaves the ledge
+    // (x = 512) after about 7 s, topples nose first onto the ground and ends on its front, barrel down.
+    h.Tick(*game, {Key::Right});
+    for (int t = 1; t < 660; ++t)
+        h.Tick(*game);
+    ASSERT_FALSE(cannon.Objects().Exploded());
+    const tumble::games::CannonObject* mount = cannon.Objects().Part(tumble::games::CannonObject::Kind::Mount);
+    EXPECT_GT(tumble::kit::PW2RW(mount->body->GetPosition().x), 512.0f) << "off the ledge";
+    EXPECT_LT(cannon.Objects().MuzzlePoint().y, 0.0f) << "the barrel points into the ground";
+    h.Tick(*game, {Key::Space});
+    EXPECT_TRUE(cannon.Objects().Exploded());
+    EXPECT_EQ(cannon.Shots(), 0) << "no shot is fired";
+    EXPECT_EQ(cannon.Objects().Count(tumble::games::CannonObject::Kind::Ball), 0);
+    EXPECT_EQ(cannon.Temperature(), 0.0f);
+    EXPECT_EQ(cannon.Objects().Physics().GetJointCount(), 0);
+    EXPECT_EQ(cannon.State(), "lost");
+    EXPECT_EQ(h.sound.PlayCount("lose"), 1);
+}
