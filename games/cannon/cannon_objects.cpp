@@ -29,8 +29,7 @@ Body* CreatePart(World& world, Vec2 centre, const Shape& shape, float density, f
 
 } // namespace
 
-CannonObjectWorld::CannonObjectWorld(float width, float height)
-    : width_(width), height_(height), world_(std::make_unique<World>(Vec2(0.0f, -10.0f))) {
+CannonObjectWorld::CannonObjectWorld(float width, float height) : world_(std::make_unique<World>(Vec2(0.0f, -10.0f))) {
     ground_ = CreateWorldEdges(*world_, width, height);
     EdgeShape ledge;
     ledge.Set(RW2PW(Vec2(0.0f, 62.0f)), RW2PW(Vec2(0.5f * width, 62.0f)));

@@ -79,7 +79,6 @@ class CannonObjectWorld {
   private:
     CannonObject& Add(CannonObject::Kind kind, int look = 0);
 
-    float width_, height_;
     std::unique_ptr<World> world_;
     Body* ground_ = nullptr;
     std::list<CannonObject> objects_; // a list: bodies keep pointers to their objects
