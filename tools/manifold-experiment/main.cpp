@@ -1,8 +1,12 @@
 // manifold-experiment: the book's Appendix C experiment as a command-line tool (games.md section 6).
 //   manifold-experiment [--csv | --latex] [--tilt RAD] [--height PX] [--restitution R] [--screenshots DIR]
+//                       [--ticks N] [--summary FILE|-] [--headless] [--seed N]
+// The last four are the kit's common flags, so that the launcher's headless demo run can start it like a game:
+// the tool is always headless and deterministic, so --headless and --seed change nothing.
 #include "manifold_experiment.h"
 
 #include <tumble/kit/canvas.h>
+#include <tumble/kit/json.h>
 #include <tumble/kit/render_world.h>
 
 #include <cstdio>
@@ -49,8 +53,9 @@ void Snapshot(const std::string& dir, int tick, const World& world, const Body* 
 }
 
 int Usage() {
-    std::fprintf(stderr, "usage: manifold-experiment [--csv | --latex] [--tilt RAD] [--height PX] "
-                         "[--restitution R] [--screenshots DIR]\n");
+    std::fprintf(stderr,
+                 "usage: manifold-experiment [--csv | --latex] [--tilt RAD] [--height PX] "
+                 "[--restitution R] [--screenshots DIR] [--ticks N] [--summary FILE|-] [--headless] [--seed N]\n");
     return 2;
 }
 
@@ -59,7 +64,7 @@ int Usage() {
 int main(int argc, char** argv) {
     games::ManifoldExperimentSetup setup;
     enum { Text, Csv, Latex } format = Text;
-    std::string shots;
+    std::string shots, summaryFile;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool hasValue = i + 1 < argc;
@@ -75,12 +80,22 @@ int main(int argc, char** argv) {
             setup.restitution = std::strtof(argv[++i], nullptr);
         else if (a == "--screenshots" && hasValue)
             shots = argv[++i];
+        else if (a == "--ticks" && hasValue)
+            setup.maxTicks = std::atoi(argv[++i]);
+        else if (a == "--summary" && hasValue)
+            summaryFile = argv[++i];
+        else if (a == "--seed" && hasValue)
+            ++i;
+        else if (a == "--headless")
+            continue;
         else
             return Usage();
     }
     if (setup.height < 60.0f || setup.restitution < 0.0f || setup.restitution > 1.0f || setup.tilt < 0.0f ||
-        setup.tilt > 1.5f) {
-        std::fprintf(stderr, "manifold-experiment: height must be >= 60 px, restitution in [0, 1], tilt in [0, 1.5]\n");
+        setup.tilt > 1.5f || setup.maxTicks < 1) {
+        std::fprintf(
+            stderr,
+            "manifold-experiment: height must be >= 60 px, restitution in [0, 1], tilt in [0, 1.5], ticks >= 1\n");
         return 2;
     }
     games::ManifoldSnapshot snapshot;
@@ -91,5 +106,23 @@ int main(int argc, char** argv) {
                             : format == Latex ? games::FormatLatex(result)
                                               : games::FormatText(result);
     std::fputs(out.c_str(), stdout);
+    if (!summaryFile.empty()) {
+        kit::Json summary = kit::Json::Object();
+        summary.Set("game", "manifold-experiment");
+        summary.Set("ticks", result.ticks);
+        summary.Set("state", result.settled ? "settled" : "moving");
+        summary.Set("presolve_calls", result.preSolveCalls);
+        summary.Set("rows", static_cast<int>(result.rows.size()));
+        summary.Set("last_states", std::string(games::PointStateName(result.lastState[0])) + "," +
+                                       games::PointStateName(result.lastState[1]));
+        const std::string text = summary.Dump(); // ends with a newline
+        FILE* f = summaryFile == "-" ? stdout : std::fopen(summaryFile.c_str(), "w");
+        if (f == nullptr) {
+            std::fprintf(stderr, "manifold-experiment: cannot write %s\n", summaryFile.c_str());
+            return 1;
+        }
+        std::fputs(text.c_str(), f);
+        if (f != stdout) std::fclose(f);
+    }
     return 0;
 }
