@@ -25,11 +25,13 @@ TEST(Sleep, StackSleepsAsOneIslandAndWakesTogether) {
     scenes::Ground(&world);
     std::vector<Body*> stack = scenes::VerticalStack(&world, 4);
     scenes::Run(&world, 120);
-    for (Body* b : stack) ASSERT_FALSE(b->IsAwake());
+    for (Body* b : stack)
+        ASSERT_FALSE(b->IsAwake());
     // Waking the top box wakes the whole island at the next step.
     stack.back()->SetAwake(true);
     scenes::Run(&world, 1);
-    for (Body* b : stack) EXPECT_TRUE(b->IsAwake());
+    for (Body* b : stack)
+        EXPECT_TRUE(b->IsAwake());
 }
 
 TEST(Sleep, RemovingTheSupportWakesTheStack) {
