@@ -128,6 +128,7 @@ class Contact {
     Manifold m_manifold{};
     int32_t m_toiCount = 0;
     float m_toi = 1.0f;
+    int32_t m_toiCandidate = -1; // index in the step's time-of-impact candidates, -1 when it can have no event
     float m_friction = 0.0f;
     float m_restitution = 0.0f;
     float m_tangentSpeed = 0.0f;

@@ -25,6 +25,21 @@ struct IslandRange {
     int32_t jointCount = 0;
 };
 
+/// A contact that can have a time-of-impact event this step (a dynamic body against a static or kinematic one, or
+/// a bullet's contact), with the version of its cached time of impact.
+struct TOICandidate {
+    Contact* contact = nullptr;
+    uint32_t version = 0; // bumped when the contact's time of impact must be recomputed
+    bool dirty = false;   // queued for recomputation after the current event
+};
+
+/// An entry of the time-of-impact min-heap; stale when its version is not the candidate's.
+struct TOIEvent {
+    float alpha = 1.0f;
+    int32_t candidate = 0;
+    uint32_t version = 0;
+};
+
 struct WorldScratch {
     std::vector<Body*> bodies;      // in island order; a static body appears once per island it touches
     std::vector<SolverBody> states; // parallel to bodies: the solver's hot state
@@ -33,7 +48,10 @@ struct WorldScratch {
     std::vector<ContactPositionConstraint> positionConstraints; // parallel to contacts
     std::vector<Joint*> joints;
     std::vector<IslandRange> islands;
-    std::vector<Body*> stack; // the depth-first search of the island builder
+    std::vector<Body*> stack;                // the depth-first search of the island builder
+    std::vector<TOICandidate> toiCandidates; // the contacts that can have an event, in contact-list order
+    std::vector<TOIEvent> toiHeap;           // min-heap of their times of impact (earliest, then lowest index)
+    std::vector<int32_t> toiDirty;           // candidates to recompute after an event
 };
 
 } // namespace tumble

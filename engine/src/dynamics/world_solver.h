@@ -22,6 +22,11 @@ struct WorldSolver {
     /// PostSolve for each solved contact.
     static void Report(ContactListener* listener, Contact* const* contacts, const ContactVelocityConstraint* vcs,
                        int32_t count);
+    /// Whether a contact can have a time-of-impact event at all (a bullet's, or a dynamic body's against a static or
+    /// kinematic one; never a sensor's).
+    static bool IsTOICandidate(const Contact* contact);
+    /// The contact's time of impact as a fraction of the step (1: none), computed or taken from its cache.
+    static float EvaluateTOI(Contact* contact);
     /// Continuous collision for the whole step.
     static void SolveTOI(World* world, const TimeStep& step);
     /// Solves the small island of one time-of-impact event over the rest of the step.

@@ -2,6 +2,9 @@
 // time of impact among the contacts of fast bodies, move the two bodies back to it, solve a small island there
 // and carry them through the rest of the step; repeat until no impact remains. Dynamic bodies are swept against
 // static and kinematic ones always, bullets against dynamic ones too.
+#include <algorithm>
+#include <vector>
+
 #include "tumble/contact.h"
 #include "tumble/fixture.h"
 #include "tumble/time_of_impact.h"
@@ -12,6 +15,69 @@ namespace tumble {
 
 void World::SolveTOI(const TimeStep& step) {
     WorldSolver::SolveTOI(this, step);
+}
+
+namespace {
+
+// std::push_heap keeps the greatest element on top: "later" makes it a min-heap of (alpha, candidate index), so
+// equal times are taken in contact-list order.
+bool LaterEvent(const TOIEvent& a, const TOIEvent& b) {
+    if (a.alpha != b.alpha) return a.alpha > b.alpha;
+    return a.candidate > b.candidate;
+}
+
+} // namespace
+
+bool WorldSolver::IsTOICandidate(const Contact* c) {
+    const Fixture* fA = c->m_fixtureA;
+    const Fixture* fB = c->m_fixtureB;
+    if (fA->m_isSensor || fB->m_isSensor) return false;
+    const Body* bA = fA->m_body;
+    const Body* bB = fB->m_body;
+    // Dynamic against dynamic only when one is a bullet.
+    const bool collideA = bA->IsBullet() || bA->m_type != dynamicBody;
+    const bool collideB = bB->IsBullet() || bB->m_type != dynamicBody;
+    return collideA || collideB;
+}
+
+float WorldSolver::EvaluateTOI(Contact* c) {
+    if (!c->IsEnabled()) return 1.0f;
+    // Too many sub-steps on this contact already: let the position solver handle it.
+    if (c->m_toiCount > maxSubSteps) return 1.0f;
+    if ((c->m_flags & Contact::e_toiFlag) != 0) return c->m_toi; // cached from an earlier sub-step
+
+    Fixture* fA = c->m_fixtureA;
+    Fixture* fB = c->m_fixtureB;
+    Body* bA = fA->m_body;
+    Body* bB = fB->m_body;
+    const bool activeA = bA->IsAwake() && bA->m_type != staticBody;
+    const bool activeB = bB->IsAwake() && bB->m_type != staticBody;
+    if (!activeA && !activeB) return 1.0f; // not cached: an event that wakes a body invalidates its contacts
+
+    // Put both sweeps on the same time interval.
+    float alpha0 = bA->m_sweep.alpha0;
+    if (bA->m_sweep.alpha0 < bB->m_sweep.alpha0) {
+        alpha0 = bB->m_sweep.alpha0;
+        bA->m_sweep.Advance(alpha0);
+    } else if (bB->m_sweep.alpha0 < bA->m_sweep.alpha0) {
+        alpha0 = bA->m_sweep.alpha0;
+        bB->m_sweep.Advance(alpha0);
+    }
+
+    TOIInput input;
+    input.proxyA.Set(fA->m_shape, c->m_indexA);
+    input.proxyB.Set(fB->m_shape, c->m_indexB);
+    input.sweepA = bA->m_sweep;
+    input.sweepB = bB->m_sweep;
+    input.tMax = 1.0f;
+    TOIOutput output;
+    TimeOfImpact(&output, &input);
+    // output.t is a fraction of the remaining interval [alpha0, 1].
+    float alpha = 1.0f;
+    if (output.state == TOIOutput::e_touching) alpha = Min(alpha0 + (1.0f - alpha0) * output.t, 1.0f);
+    c->m_toi = alpha;
+    c->m_flags |= Contact::e_toiFlag;
+    return alpha;
 }
 
 void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
@@ -30,64 +96,47 @@ void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
         }
     }
 
+    // Only the contacts of fast-moving kinds can have events, and after an event only the contacts of the bodies
+    // it moved need a new time of impact: keep those few in an array and their times in a min-heap, instead of
+    // rescanning every contact of the world for every event.
+    std::vector<TOICandidate>& candidates = s.toiCandidates;
+    std::vector<TOIEvent>& heap = s.toiHeap;
+    std::vector<int32_t>& dirty = s.toiDirty;
+    candidates.clear();
+    heap.clear();
+    dirty.clear();
+    const auto addCandidate = [&candidates](Contact* c) {
+        c->m_toiCandidate = static_cast<int32_t>(candidates.size());
+        TOICandidate candidate;
+        candidate.contact = c;
+        candidates.push_back(candidate);
+    };
+    for (Contact* c = cm.m_contactList; c != nullptr; c = c->m_next) {
+        c->m_toiCandidate = -1;
+        if (IsTOICandidate(c)) addCandidate(c);
+    }
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const float alpha = EvaluateTOI(candidates[i].contact);
+        if (alpha < 1.0f) heap.push_back(TOIEvent{alpha, static_cast<int32_t>(i), 0});
+    }
+    std::make_heap(heap.begin(), heap.end(), LaterEvent);
+
     for (;;) {
-        // Find the earliest time of impact.
+        // The earliest live event: entries of recomputed candidates are stale, and a contact may have been
+        // disabled since its time was taken.
         Contact* minContact = nullptr;
         float minAlpha = 1.0f;
-        for (Contact* c = cm.m_contactList; c != nullptr; c = c->m_next) {
-            if (!c->IsEnabled()) continue;
-            // Too many sub-steps on this contact already: let the position solver handle it.
-            if (c->m_toiCount > maxSubSteps) continue;
-
-            float alpha = 1.0f;
-            if ((c->m_flags & Contact::e_toiFlag) != 0) {
-                alpha = c->m_toi; // cached from an earlier sub-step of this step
-            } else {
-                Fixture* fA = c->m_fixtureA;
-                Fixture* fB = c->m_fixtureB;
-                if (fA->m_isSensor || fB->m_isSensor) continue;
-                Body* bA = fA->m_body;
-                Body* bB = fB->m_body;
-                const BodyType typeA = bA->m_type;
-                const BodyType typeB = bB->m_type;
-                const bool activeA = bA->IsAwake() && typeA != staticBody;
-                const bool activeB = bB->IsAwake() && typeB != staticBody;
-                if (!activeA && !activeB) continue;
-                // Dynamic against dynamic only when one is a bullet.
-                const bool collideA = bA->IsBullet() || typeA != dynamicBody;
-                const bool collideB = bB->IsBullet() || typeB != dynamicBody;
-                if (!collideA && !collideB) continue;
-
-                // Put both sweeps on the same time interval.
-                float alpha0 = bA->m_sweep.alpha0;
-                if (bA->m_sweep.alpha0 < bB->m_sweep.alpha0) {
-                    alpha0 = bB->m_sweep.alpha0;
-                    bA->m_sweep.Advance(alpha0);
-                } else if (bB->m_sweep.alpha0 < bA->m_sweep.alpha0) {
-                    alpha0 = bA->m_sweep.alpha0;
-                    bB->m_sweep.Advance(alpha0);
-                }
-
-                TOIInput input;
-                input.proxyA.Set(fA->m_shape, c->m_indexA);
-                input.proxyB.Set(fB->m_shape, c->m_indexB);
-                input.sweepA = bA->m_sweep;
-                input.sweepB = bB->m_sweep;
-                input.tMax = 1.0f;
-                TOIOutput output;
-                TimeOfImpact(&output, &input);
-                // output.t is a fraction of the remaining interval [alpha0, 1].
-                if (output.state == TOIOutput::e_touching)
-                    alpha = Min(alpha0 + (1.0f - alpha0) * output.t, 1.0f);
-                else
-                    alpha = 1.0f;
-                c->m_toi = alpha;
-                c->m_flags |= Contact::e_toiFlag;
-            }
-            if (alpha < minAlpha) {
-                minContact = c;
-                minAlpha = alpha;
-            }
+        while (!heap.empty()) {
+            const TOIEvent top = heap.front();
+            std::pop_heap(heap.begin(), heap.end(), LaterEvent);
+            heap.pop_back();
+            const TOICandidate& candidate = candidates[static_cast<std::size_t>(top.candidate)];
+            if (candidate.version != top.version) continue;
+            Contact* c = candidate.contact;
+            if (!c->IsEnabled() || c->m_toiCount > maxSubSteps) continue;
+            minContact = c;
+            minAlpha = top.alpha;
+            break;
         }
 
         if (minContact == nullptr || 1.0f - 10.0f * 1.1920929e-7f < minAlpha) {
@@ -179,12 +228,38 @@ void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
             body->m_flags &= ~Body::e_islandFlag;
             if (body->m_type != dynamicBody) continue;
             body->SynchronizeFixtures();
-            for (ContactEdge* ce = body->m_contactList; ce != nullptr; ce = ce->next)
-                ce->contact->m_flags &= ~(Contact::e_toiFlag | Contact::e_islandFlag);
+            for (ContactEdge* ce = body->m_contactList; ce != nullptr; ce = ce->next) {
+                Contact* contact = ce->contact;
+                contact->m_flags &= ~(Contact::e_toiFlag | Contact::e_islandFlag);
+                if (contact->m_toiCandidate < 0) continue;
+                TOICandidate& candidate = candidates[static_cast<std::size_t>(contact->m_toiCandidate)];
+                if (candidate.dirty) continue;
+                candidate.dirty = true;
+                ++candidate.version;
+                dirty.push_back(contact->m_toiCandidate);
+            }
         }
 
-        // The bodies moved: new contacts may be needed before the next event.
+        // The bodies moved: new contacts may be needed before the next event. The contact manager puts new
+        // contacts at the head of its list.
+        Contact* const oldHead = cm.m_contactList;
         cm.FindNewContacts();
+        for (Contact* c = cm.m_contactList; c != oldHead; c = c->m_next) {
+            if (!IsTOICandidate(c)) continue;
+            addCandidate(c);
+            candidates.back().dirty = true;
+            dirty.push_back(c->m_toiCandidate);
+        }
+
+        for (const int32_t index : dirty) {
+            TOICandidate& candidate = candidates[static_cast<std::size_t>(index)];
+            candidate.dirty = false;
+            const float alpha = EvaluateTOI(candidate.contact);
+            if (alpha >= 1.0f) continue;
+            heap.push_back(TOIEvent{alpha, index, candidate.version});
+            std::push_heap(heap.begin(), heap.end(), LaterEvent);
+        }
+        dirty.clear();
 
         if (world->m_subStepping) {
             world->m_stepComplete = false;
