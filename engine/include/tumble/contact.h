@@ -99,7 +99,8 @@ class Contact {
         e_enabledFlag = 0x0004,  // PreSolve did not disable it
         e_filterFlag = 0x0008,   // re-run the contact filter (SetFilterData)
         e_bulletHitFlag = 0x0010,
-        e_toiFlag = 0x0020, // m_toi is valid for this step
+        e_toiFlag = 0x0020,    // m_toi is valid for this step
+        e_sensorFlag = 0x0040, // one fixture is a sensor (kept here so the solver does not chase the fixtures)
     };
 
     /// Creates the contact for a pair, swapping the fixtures into the order the shape-pair table wants; nullptr
@@ -128,6 +129,7 @@ class Contact {
     Manifold m_manifold{};
     int32_t m_toiCount = 0;
     float m_toi = 1.0f;
+    uint64_t m_pairKey = 0;      // PairSet::Key of its two proxies, for the contact manager's pair set
     int32_t m_toiCandidate = -1; // index in the step's time-of-impact candidates, -1 when it can have no event
     float m_friction = 0.0f;
     float m_restitution = 0.0f;

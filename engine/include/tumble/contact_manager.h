@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "tumble/broad_phase.h"
+#include "tumble/pair_set.h"
 
 namespace tumble {
 
@@ -38,6 +39,8 @@ class ContactManager {
     ContactListener* m_contactListener = nullptr;
     /// The world's allocator, for contacts.
     BlockAllocator* m_allocator = nullptr;
+    /// The proxy pairs that have a contact.
+    PairSet m_pairs;
 };
 
 } // namespace tumble

@@ -104,6 +104,7 @@ Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, i
     void* memory = allocator->Allocate(static_cast<int32_t>(sizeof(Contact)));
     Contact* c = new (memory) Contact;
     c->m_flags = e_enabledFlag;
+    if (fixtureA->IsSensor() || fixtureB->IsSensor()) c->m_flags |= e_sensorFlag;
     c->m_fixtureA = fixtureA;
     c->m_fixtureB = fixtureB;
     c->m_indexA = indexA;
@@ -170,6 +171,10 @@ void Contact::Update(ContactListener* listener) {
         m_flags |= e_touchingFlag;
     else
         m_flags &= ~e_touchingFlag;
+    if (sensor)
+        m_flags |= e_sensorFlag;
+    else
+        m_flags &= ~e_sensorFlag;
 
     if (listener != nullptr) {
         if (!wasTouching && touching) listener->BeginContact(this);

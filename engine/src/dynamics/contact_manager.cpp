@@ -43,6 +43,7 @@ void ContactManager::Destroy(Contact* c) {
     if (c->m_nodeB.next != nullptr) c->m_nodeB.next->prev = c->m_nodeB.prev;
     if (&c->m_nodeB == bodyB->m_contactList) bodyB->m_contactList = c->m_nodeB.next;
 
+    m_pairs.Erase(c->m_pairKey);
     Contact::Destroy(c, m_allocator);
     --m_contactCount;
 }
@@ -110,19 +111,8 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     if (bodyA == bodyB) return;
 
     // Already a contact for this pair of children?
-    const ContactEdge* edge = bodyB->m_contactList;
-    while (edge != nullptr) {
-        if (edge->other == bodyA) {
-            const Contact* existing = edge->contact;
-            const Fixture* fA = existing->GetFixtureA();
-            const Fixture* fB = existing->GetFixtureB();
-            const int32_t iA = existing->GetChildIndexA();
-            const int32_t iB = existing->GetChildIndexB();
-            if (fA == fixtureA && fB == fixtureB && iA == indexA && iB == indexB) return;
-            if (fA == fixtureB && fB == fixtureA && iA == indexB && iB == indexA) return;
-        }
-        edge = edge->next;
-    }
+    const uint64_t pairKey = PairSet::Key(proxyA->proxyId, proxyB->proxyId);
+    if (m_pairs.Contains(pairKey)) return;
 
     if (!bodyB->ShouldCollide(bodyA)) return;
     if (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB)) return;
@@ -153,6 +143,8 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     if (bodyB->m_contactList != nullptr) bodyB->m_contactList->prev = &c->m_nodeB;
     bodyB->m_contactList = &c->m_nodeB;
 
+    c->m_pairKey = pairKey;
+    m_pairs.Insert(pairKey);
     ++m_contactCount;
 }
 

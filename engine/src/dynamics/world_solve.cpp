@@ -52,12 +52,9 @@ void WorldSolver::BuildIslands(World* world) {
     s.stack.clear();
     s.velocityConstraints.clear();
 
-    for (Body* b = world->m_bodyList; b != nullptr; b = b->m_next)
-        b->m_flags &= ~Body::e_islandFlag;
-    for (Contact* c = world->m_contactManager.m_contactList; c != nullptr; c = c->m_next)
-        c->m_flags &= ~Contact::e_islandFlag;
-    for (Joint* j = world->m_jointList; j != nullptr; j = j->m_next)
-        j->m_islandFlag = false;
+    // No body, contact or joint carries an island flag here: World::Solve clears the flags of the previous
+    // build from its arrays, and the time-of-impact pass leaves none set. That saves three walks over the whole
+    // world (sleeping bodies included) every step.
 
     // Depth-first search from every awake, enabled, non-static body not yet in an island.
     for (Body* seed = world->m_bodyList; seed != nullptr; seed = seed->m_next) {
@@ -87,7 +84,7 @@ void WorldSolver::BuildIslands(World* world) {
                 Contact* contact = ce->contact;
                 if ((contact->m_flags & Contact::e_islandFlag) != 0) continue;
                 if (!contact->IsEnabled() || !contact->IsTouching()) continue;
-                if (contact->m_fixtureA->m_isSensor || contact->m_fixtureB->m_isSensor) continue;
+                if ((contact->m_flags & Contact::e_sensorFlag) != 0) continue;
                 s.contacts.push_back(contact);
                 contact->m_flags |= Contact::e_islandFlag;
                 Body* other = ce->other;
@@ -284,13 +281,18 @@ void World::Solve(const TimeStep& step) {
     for (const IslandRange& island : s.islands)
         WorldSolver::SolveIsland(this, step, island, &m_profile);
 
-    // Move the broad-phase proxies of the bodies that moved, then look for new pairs.
+    // Move the broad-phase proxies of the bodies that moved (exactly the island bodies), then look for new pairs.
+    // Clear the island flags on the way, for the time-of-impact pass and the next step's build.
     Timer timer;
-    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
-        if ((b->m_flags & Body::e_islandFlag) == 0) continue;
+    for (Body* b : s.bodies) {
+        b->m_flags &= ~Body::e_islandFlag;
         if (b->GetType() == staticBody) continue;
         b->SynchronizeFixtures();
     }
+    for (Contact* c : s.contacts)
+        c->m_flags &= ~Contact::e_islandFlag;
+    for (Joint* j : s.joints)
+        j->m_islandFlag = false;
     m_contactManager.FindNewContacts();
     m_profile.broadphase += timer.GetMilliseconds();
 }

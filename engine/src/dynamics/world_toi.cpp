@@ -29,11 +29,9 @@ bool LaterEvent(const TOIEvent& a, const TOIEvent& b) {
 } // namespace
 
 bool WorldSolver::IsTOICandidate(const Contact* c) {
-    const Fixture* fA = c->m_fixtureA;
-    const Fixture* fB = c->m_fixtureB;
-    if (fA->m_isSensor || fB->m_isSensor) return false;
-    const Body* bA = fA->m_body;
-    const Body* bB = fB->m_body;
+    if ((c->m_flags & Contact::e_sensorFlag) != 0) return false;
+    const Body* bA = c->m_fixtureA->m_body;
+    const Body* bB = c->m_fixtureB->m_body;
     // Dynamic against dynamic only when one is a bullet.
     const bool collideA = bA->IsBullet() || bA->m_type != dynamicBody;
     const bool collideB = bB->IsBullet() || bB->m_type != dynamicBody;
@@ -84,15 +82,11 @@ void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
     WorldScratch& s = *world->m_scratch;
     ContactManager& cm = world->m_contactManager;
 
-    if (world->m_stepComplete) {
+    const bool newStep = world->m_stepComplete;
+    if (newStep) {
         for (Body* b = world->m_bodyList; b != nullptr; b = b->m_next) {
             b->m_flags &= ~Body::e_islandFlag;
             b->m_sweep.alpha0 = 0.0f;
-        }
-        for (Contact* c = cm.m_contactList; c != nullptr; c = c->m_next) {
-            c->m_flags &= ~(Contact::e_toiFlag | Contact::e_islandFlag);
-            c->m_toiCount = 0;
-            c->m_toi = 1.0f;
         }
     }
 
@@ -112,6 +106,11 @@ void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
         candidates.push_back(candidate);
     };
     for (Contact* c = cm.m_contactList; c != nullptr; c = c->m_next) {
+        if (newStep) {
+            c->m_flags &= ~(Contact::e_toiFlag | Contact::e_islandFlag);
+            c->m_toiCount = 0;
+            c->m_toi = 1.0f;
+        }
         c->m_toiCandidate = -1;
         if (IsTOICandidate(c)) addCandidate(c);
     }
@@ -192,7 +191,7 @@ void WorldSolver::SolveTOI(World* world, const TimeStep& step) {
                 Body* other = ce->other;
                 // Only bullets sub-step against other dynamic bodies.
                 if (other->m_type == dynamicBody && !body->IsBullet() && !other->IsBullet()) continue;
-                if (contact->m_fixtureA->m_isSensor || contact->m_fixtureB->m_isSensor) continue;
+                if ((contact->m_flags & Contact::e_sensorFlag) != 0) continue;
 
                 // Move the other body to the time of impact (unless already there) and look at the contact.
                 const Sweep backup = other->m_sweep;
