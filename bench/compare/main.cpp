@@ -100,7 +100,7 @@ void RunOnce(const std::string& engine, const tb::Scene& scene, const tb::StepSe
         runner->Step();
         cpu += Now(CLOCK_THREAD_CPUTIME_ID) - c0;
         wall += Now(CLOCK_MONOTONIC) - w0;
-        if (i % 10 == 0) runner->Sample();
+        runner->Sample(); // after every step, outside the timing: a worst case between samples would be missed
     }
     *cpuMs = cpu;
     *wallMs = wall;

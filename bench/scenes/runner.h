@@ -25,7 +25,7 @@ struct StepSettings {
 /// What a run did besides taking time, so that a fast but wrong engine cannot win.
 struct Quality {
     float maxDrift = 0.0f;           ///< largest displacement of a watched (top) body (m), see Scene
-    float maxPenetration = 0.0f;     ///< largest overlap of touching shapes, sampled every 10 steps (m)
+    float maxPenetration = 0.0f;     ///< largest overlap of touching shapes, sampled after every step (m)
     float maxJointSeparation = 0.0f; ///< largest distance between a joint's two anchors, sampled likewise (m)
     int32_t outside = 0;             ///< bodies outside the scene's bounds at the end
     int32_t nonFinite = 0;           ///< bodies with a NaN or infinite position at the end

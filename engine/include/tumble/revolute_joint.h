@@ -102,7 +102,8 @@ class RevoluteJoint : public Joint {
     // Solver temporaries of the current step.
     Vec2 m_localCenterA, m_localCenterB;
     Vec2 m_rA, m_rB;
-    Mat33 m_mass;             // K of the point and angle rows (inverted by Solve33/Solve22 each iteration)
+    Mat33 m_mass;             // K of the point and angle rows (inverted by Solve33/Solve22 when a limit is active)
+    Mat22 m_pointMassInverse; // inverse of K's point block: the usual case, no limit, solved without a division
     float m_motorMass = 0.0f; // 1 / (iA + iB)
 };
 

@@ -114,6 +114,7 @@ void RevoluteJoint::InitVelocityConstraints(const SolverData& data) {
     m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
     m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
     m_mass = PointAngleMass(p, m_rA, m_rB);
+    m_pointMassInverse = Mat22(Vec2(m_mass.ex.x, m_mass.ex.y), Vec2(m_mass.ey.x, m_mass.ey.y)).GetInverse();
     m_motorMass = SafeInverse(p.iA + p.iB);
     const bool fixedRotation = p.iA + p.iB == 0.0f;
 
@@ -165,7 +166,7 @@ void RevoluteJoint::SolveVelocityConstraints(const SolverData& data) {
         m_impulse += impulse;
         p.ApplyImpulse(m_rA, m_rB, Vec2(impulse.x, impulse.y), impulse.z);
     } else {
-        const Vec2 impulse = m_mass.Solve22(-Cdot1);
+        const Vec2 impulse = Mul(m_pointMassInverse, -Cdot1);
         m_impulse.x += impulse.x;
         m_impulse.y += impulse.y;
         p.ApplyImpulse(m_rA, m_rB, impulse);
