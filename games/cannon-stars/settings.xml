@@ -4,6 +4,7 @@
   <game name="Cannon Game with a contact listener" width="1024" height="768"/>
   <sprites>
     <sprite name="background" art="cannonsky"/>
+    <sprite name="background2" art="cannonsky2"/>
     <sprite name="book0" art="book" width="54" height="64" color="#b8322c"/>
     <sprite name="book1" art="book" width="54" height="64" color="#2f6fb5"/>
     <sprite name="book2" art="book" width="54" height="64" color="#2f8f4e"/>

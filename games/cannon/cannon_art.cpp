@@ -25,27 +25,43 @@ Color Wood(float x, float y, unsigned seed) {
     return kit::Mix(Color{150, 98, 52, 255}, Color{112, 68, 34, 255}, 0.6f * rings + 0.2f * n);
 }
 
-// The sky, and on the left half the wooden platform (the ledge, 62 px high) on posts with cross braces.
-Canvas CannonSky(const kit::ArtRequest& request) {
-    const int w = Or(request.width, 1024), h = Or(request.height, 768);
-    Canvas c(w, h);
-    PaintSky(c, 11u);
-    const float top = static_cast<float>(h) - 62.0f, right = 0.5f * static_cast<float>(w);
-    const float fh = static_cast<float>(h);
-    for (float x = 30.0f; x < right; x += 120.0f) { // posts
+// A wooden platform (a ledge 62 px high) from x = left to right on posts with cross braces.
+void Platform(Canvas& c, float left, float right) {
+    const int h = c.Height();
+    const float fh = static_cast<float>(h), top = fh - 62.0f;
+    for (float x = left + 30.0f; x < right; x += 120.0f) { // posts
         c.ShadeRect(static_cast<int>(x), static_cast<int>(top), static_cast<int>(x + 16.0f), h,
                     [&](float px, float py) { return kit::Shade(Wood(py, px * 3.0f, 5u), 0.8f); });
     }
-    for (float x = 30.0f; x + 120.0f < right; x += 120.0f) { // braces
+    for (float x = left + 30.0f; x + 120.0f < right; x += 120.0f) { // braces
         c.DrawLine(x + 8.0f, top + 16.0f, x + 128.0f, fh - 4.0f, 7.0f, Color{104, 64, 32, 255});
         c.DrawLine(x + 128.0f, top + 16.0f, x + 8.0f, fh - 4.0f, 7.0f, Color{96, 58, 30, 255});
     }
-    c.ShadeRect(0, static_cast<int>(top), static_cast<int>(right), static_cast<int>(top + 18.0f),
+    c.ShadeRect(static_cast<int>(left), static_cast<int>(top), static_cast<int>(right), static_cast<int>(top + 18.0f),
                 [&](float px, float py) {
                     const bool seam = std::fmod(px, 96.0f) < 1.5f || py > top + 16.0f;
                     return kit::Shade(Wood(px, py, 9u), seam ? 0.55f : 1.0f + 0.25f * (top + 4.0f > py));
                 });
-    c.FillRect(0.0f, top, right, top + 2.0f, Color{196, 146, 92, 255}); // the lit top edge
+    c.FillRect(left, top, right, top + 2.0f, Color{196, 146, 92, 255}); // the lit top edge
+}
+
+// The sky, and on the left half the wooden platform (the ledge, 62 px high).
+Canvas CannonSky(const kit::ArtRequest& request) {
+    const int w = Or(request.width, 1024), h = Or(request.height, 768);
+    Canvas c(w, h);
+    PaintSky(c, 11u);
+    Platform(c, 0.0f, 0.5f * static_cast<float>(w));
+    return c;
+}
+
+// Exercise 7.5: the sky with a platform on either side (each 0.4 of the width), the pit between them.
+Canvas CannonSkyTwo(const kit::ArtRequest& request) {
+    const int w = Or(request.width, 1024), h = Or(request.height, 768);
+    Canvas c(w, h);
+    PaintSky(c, 11u);
+    const float fw = static_cast<float>(w);
+    Platform(c, 0.0f, 0.4f * fw);
+    Platform(c, 0.6f * fw, fw);
     return c;
 }
 
@@ -175,6 +191,7 @@ Canvas StopwatchHand(const kit::ArtRequest& request) {
 void RegisterCannonArt() {
     if (kit::HasPainter("cannonsky")) return;
     kit::RegisterPainter("cannonsky", CannonSky);
+    kit::RegisterPainter("cannonsky2", CannonSkyTwo);
     kit::RegisterPainter("barrel", Barrel);
     kit::RegisterPainter("mount", Mount);
     kit::RegisterPainter("wheel", Wheel);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tumble::games {
 
@@ -49,20 +50,24 @@ void VelocityFeedback::AfterStep(CannonObjectWorld& objects, kit::SoundManager& 
 CannonGame::CannonGame(kit::Context& context, std::unique_ptr<CollisionFeedback> feedback)
     : context_(context), feedback_(std::move(feedback)), polygonBarrel_(context.options.GetBool("polygon_barrel")),
       ballLifetime_(context.options.GetFloat("ball_lifetime")),
-      crushExplodes_(context.options.GetBool("crush_explodes")), rocketJump_(context.options.GetBool("rocket_jump")) {
+      crushExplodes_(context.options.GetBool("crush_explodes")), rocketJump_(context.options.GetBool("rocket_jump")),
+      twoPlayer_(context.options.GetBool("two_player")) {
     // Exercise 7.6: each level adds three layers to a second tower and takes five seconds and four shots off.
     const int level = context.options.GetInt("level");
     extraLayers_ = 3 * (level - 1);
     timeLimit_ = 60 - 5 * (level - 1);
     shotLimit_ = level > 1 ? 30 - 4 * (level - 1) : 0;
+    if (twoPlayer_) { // Exercise 7.5: a duel across a wall, no tower, a longer clock, no shot limit
+        extraLayers_ = 0;
+        timeLimit_ = twoPlayerSeconds;
+        shotLimit_ = 0;
+    }
     Start();
 }
 
 void CannonGame::Start() {
     const float w = static_cast<float>(context_.settings.width), h = static_cast<float>(context_.settings.height);
     objects_ = std::make_unique<CannonObjectWorld>(w, h);
-    objects_->BuildTower(0.7f * w, layers_);
-    if (extraLayers_ > 0) objects_->BuildTower(0.85f * w, extraLayers_, 3);
     CannonSetup setup;
     setup.polygonBarrel = polygonBarrel_;
     if (rocketJump_) { // Exercise 7.4: the ball is born closer and kicks twice as hard
@@ -70,74 +75,96 @@ void CannonGame::Start() {
         setup.muzzle = 70.0f;
         setup.recoil = 2.0f;
     }
-    objects_->BuildCannon(setup);
+    if (twoPlayer_) {
+        // Exercise 7.5: a platform on either side, the wall of books on the ground between them, the left cannon
+        // as the one-player game's (facing right, group -42), the right one its mirror image (group -43).
+        objects_->AddLedge(0.0f, twoPlayerLedge * w, 62.0f);
+        objects_->AddLedge((1.0f - twoPlayerLedge) * w, w, 62.0f);
+        objects_->BuildWall(0.5f * w, wallLayers, 2);
+        setup.x = twoPlayerCannonX;
+        objects_->BuildCannon(setup);
+        setup.x = w - twoPlayerCannonX;
+        setup.facing = -1.0f;
+        setup.group = -43;
+        objects_->BuildCannon(setup);
+    } else {
+        objects_->AddLedge(0.0f, 0.5f * w, 62.0f);
+        objects_->BuildTower(0.7f * w, layers_);
+        if (extraLayers_ > 0) objects_->BuildTower(0.85f * w, extraLayers_, 3);
+        objects_->BuildCannon(setup);
+    }
     feedback_->Attach(*objects_);
     state_ = Phase::Playing;
-    temperature_ = maxTemperature_ = 0.0f;
-    shots_ = 0;
+    for (CannonPlayer& p : players_)
+        p = CannonPlayer{};
+    winner_ = -1;
     tick_ = 0;
-    lastShot_ = -1000000;
     lastTick_ = context_.timer.Time();
     context_.timer.StartLevelTimer();
 }
 
 void CannonGame::KeyPressed(kit::Key key) {
-    using kit::Key;
     if (state_ != Phase::Playing) {
-        if (key == Key::Enter) Start();
+        if (key == kit::Key::Enter) Start();
         return;
     }
-    const float facing = objects_->Setup().facing;
-    switch (key) {
-        case Key::Up:
-            if (!objects_->Exploded()) objects_->TurnBarrel(0.01f * facing);
-            break;
-        case Key::Down:
-            if (!objects_->Exploded()) objects_->TurnBarrel(-0.01f * facing);
-            break;
-        case Key::Left:
-            objects_->Drive(2.0f);
-            break;
-        case Key::Right:
-            objects_->Drive(-2.0f);
-            break;
-        case Key::Backspace:
-            objects_->Drive(0.0f, false);
-            break;
-        case Key::Space:
-            Fire();
-            break;
-        default:
-            break;
+    for (int p = 0; p < PlayerCount(); ++p)
+        Control(p, key);
+}
+
+void CannonGame::Control(int player, kit::Key key) {
+    // The arrows, Backspace and Space; the left player of two has W/S, A/D, Q and F on the other side of the
+    // keyboard (Exercise 7.5).
+    struct Keys {
+        kit::Key up, down, left, right, stop, fire;
+    };
+    using kit::Key;
+    static constexpr Keys arrows{Key::Up, Key::Down, Key::Left, Key::Right, Key::Backspace, Key::Space};
+    static constexpr Keys letters{Key::W, Key::S, Key::A, Key::D, Key::Q, Key::F};
+    const Keys& keys = player == ArrowPlayer() ? arrows : letters;
+    const float facing = objects_->Setup(player).facing;
+    if (key == keys.up) {
+        if (!objects_->Exploded(player)) objects_->TurnBarrel(0.01f * facing, player);
+    } else if (key == keys.down) {
+        if (!objects_->Exploded(player)) objects_->TurnBarrel(-0.01f * facing, player);
+    } else if (key == keys.left) {
+        objects_->Drive(2.0f, true, player);
+    } else if (key == keys.right) {
+        objects_->Drive(-2.0f, true, player);
+    } else if (key == keys.stop) {
+        objects_->Drive(0.0f, false, player);
+    } else if (key == keys.fire) {
+        Fire(player);
     }
 }
 
-void CannonGame::Fire() {
+void CannonGame::Fire(int player) {
+    CannonPlayer& p = players_[player];
     const int now = context_.timer.Time();
-    if (objects_->Exploded() || now - lastShot_ < 250) return; // at most once per 250 ms
-    if (shotLimit_ > 0 && shots_ >= shotLimit_) return;
-    if (!rocketJump_ && objects_->MuzzlePoint().y < 0.0f) { // the barrel points into the ground
-        Explode();
+    if (objects_->Exploded(player) || now - p.lastShot < 250) return; // at most once per 250 ms
+    if (shotLimit_ > 0 && p.shots >= shotLimit_) return;
+    if (!rocketJump_ && objects_->MuzzlePoint(player).y < 0.0f) { // the barrel points into the ground
+        Explode(player);
         return;
     }
-    objects_->Drive(0.0f); // stop driving
-    CannonObject* ball = objects_->Fire(tick_);
+    objects_->Drive(0.0f, true, player); // stop driving
+    CannonObject* ball = objects_->Fire(tick_, player);
     ball->lastVelocity = ball->body->GetLinearVelocity(); // the shot is not a collision
-    if (!rocketJump_) temperature_ += 50.0f;
-    ++shots_;
-    lastShot_ = now;
+    if (!rocketJump_) p.temperature += 50.0f;
+    ++p.shots;
+    p.lastShot = now;
     context_.sound.Play("fire");
 }
 
-void CannonGame::Explode() {
-    objects_->Explode();
+void CannonGame::Explode(int player) {
+    objects_->Explode(player);
     context_.sound.Play("fire");
 }
 
-void CannonGame::GameOver(bool won) {
-    state_ = won ? Phase::Won : Phase::Lost;
+void CannonGame::GameOver(Phase phase) {
+    state_ = phase;
     context_.timer.StopLevelTimer();
-    context_.sound.Play(won ? "win" : "lose");
+    context_.sound.Play(phase == Phase::Won ? "win" : "lose");
 }
 
 void CannonGame::Update() {
@@ -156,25 +183,59 @@ void CannonGame::Update() {
     }
     if (state_ != Phase::Playing) return;
 
-    if (!rocketJump_) {
-        maxTemperature_ = std::max(maxTemperature_, temperature_);
-        temperature_ -= temperature_ / 64.0f;
-        if (temperature_ >= explodeTemperature && !objects_->Exploded()) Explode();
-    }
-    // Exercise 7.3: crushed under a pile, the mount touches the ground.
-    if (crushExplodes_ && !objects_->Exploded()) {
-        const CannonObject* mount = objects_->Part(CannonObject::Kind::Mount);
-        if (mount && TouchesGround(mount->body, objects_->Ground())) Explode();
+    for (int i = 0; i < PlayerCount(); ++i) {
+        CannonPlayer& p = players_[i];
+        if (!rocketJump_) {
+            p.maxTemperature = std::max(p.maxTemperature, p.temperature);
+            p.temperature -= p.temperature / 64.0f;
+            if (p.temperature >= explodeTemperature && !objects_->Exploded(i)) Explode(i);
+        }
+        // Exercise 7.3: crushed under a pile, the mount touches the ground.
+        if (crushExplodes_ && !objects_->Exploded(i)) {
+            const CannonObject* mount = objects_->GetCannon(i).mount;
+            if (mount && TouchesGround(mount->body, objects_->Ground())) Explode(i);
+        }
     }
     if (context_.timer.Elapsed(lastTick_, 1000)) context_.sound.Play("tick");
+    if (twoPlayer_)
+        UpdateTwoPlayers();
+    else
+        UpdateOnePlayer();
+}
 
-    const bool outOfShots = shotLimit_ > 0 && shots_ >= shotLimit_ && context_.timer.Time() - lastShot_ > 5000;
+void CannonGame::UpdateOnePlayer() {
+    const CannonPlayer& p = players_[0];
+    const bool outOfShots = shotLimit_ > 0 && p.shots >= shotLimit_ && context_.timer.Time() - p.lastShot > 5000;
     if (objects_->Exploded())
-        GameOver(false);
+        GameOver(Phase::Lost);
     else if (BooksStanding() == 0)
-        GameOver(true);
+        GameOver(Phase::Won);
     else if (Seconds() >= static_cast<float>(timeLimit_) || outOfShots)
-        GameOver(false);
+        GameOver(Phase::Lost);
+}
+
+void CannonGame::UpdateTwoPlayers() {
+    // Exercise 7.5: a hit is a ball touching the other cannon, once per ball.
+    for (int i = 0; i < 2; ++i) {
+        const int hits = objects_->ScoreHits(i);
+        players_[i].hits += hits;
+        if (hits > 0) context_.sound.Play("clang");
+    }
+    // An exploded cannon loses; then ten hits win; then, at the time limit, more hits win. A tie is a draw.
+    const bool lost[2] = {objects_->Exploded(left), objects_->Exploded(right)};
+    const int a = players_[left].hits, b = players_[right].hits;
+    int winner = -1;
+    bool over = false;
+    if (lost[left] || lost[right]) {
+        over = true;
+        if (lost[left] != lost[right]) winner = lost[left] ? right : left;
+    } else if (a >= hitsToWin || b >= hitsToWin || Seconds() >= static_cast<float>(timeLimit_)) {
+        over = true;
+        if (a != b) winner = a > b ? left : right;
+    }
+    if (!over) return;
+    winner_ = winner;
+    GameOver(winner >= 0 ? Phase::Won : Phase::Draw);
 }
 
 float CannonGame::Seconds() const {
@@ -197,21 +258,43 @@ std::string CannonGame::State() const {
             return "won";
         case Phase::Lost:
             return "lost";
+        case Phase::Draw:
+            return "draw";
     }
     return "";
 }
 
+const char* CannonGame::SideName(int player) {
+    return player == left ? "left" : player == right ? "right" : "none";
+}
+
 void CannonGame::Summary(kit::Json& summary) const {
+    // Shots and exploded are the game's (all players'); temperatures, cannon_x and barrel_angle are those of
+    // the player on the arrow keys, and with two players each has its own keys too.
+    const int me = ArrowPlayer();
     summary.Set("seconds", Seconds());
-    summary.Set("shots", shots_);
-    summary.Set("temperature", temperature_);
-    summary.Set("max_temperature", maxTemperature_);
-    summary.Set("exploded", objects_->Exploded());
+    summary.Set("shots", Shots());
+    summary.Set("temperature", players_[me].temperature);
+    summary.Set("max_temperature", players_[me].maxTemperature);
+    summary.Set("exploded", objects_->Exploded(left) || (twoPlayer_ && objects_->Exploded(right)));
     summary.Set("books", objects_->Count(CannonObject::Kind::Book));
     summary.Set("books_standing", BooksStanding());
-    const CannonObject* mount = objects_->Part(CannonObject::Kind::Mount);
-    summary.Set("cannon_x", mount ? kit::PW2RW(mount->body->GetPosition().x) : 0.0f);
-    summary.Set("barrel_angle", objects_->BarrelAngle() * 180.0f / pi);
+    summary.Set("cannon_x", objects_->CannonPosition(me).x);
+    summary.Set("barrel_angle", objects_->BarrelAngle(me) * 180.0f / pi);
+    if (twoPlayer_) {
+        summary.Set("winner", SideName(winner_));
+        for (int i = 0; i < 2; ++i) {
+            const std::string side = std::string("_") + SideName(i);
+            const CannonPlayer& p = players_[i];
+            summary.Set("hits" + side, p.hits);
+            summary.Set("shots" + side, p.shots);
+            summary.Set("temperature" + side, p.temperature);
+            summary.Set("max_temperature" + side, p.maxTemperature);
+            summary.Set("exploded" + side, objects_->Exploded(i));
+            summary.Set("cannon_x" + side, objects_->CannonPosition(i).x);
+            summary.Set("barrel_angle" + side, objects_->BarrelAngle(i) * 180.0f / pi);
+        }
+    }
     feedback_->Summary(summary);
 }
 
@@ -246,9 +329,21 @@ kit::GameInfo CannonInfoWith(const std::string& program, const std::string& sett
          0,
          {},
          "Exercise 7.4: no barrel limits or heat, ball born closer, recoil 2x"},
+        {"two_player",
+         Kind::Bool,
+         "0",
+         0,
+         0,
+         {},
+         "Exercise 7.5: two cannons across a wall of books, first to 10 hits wins (left: W/S A/D Q F)"},
         {"level", Kind::Int, "1", 1, 5, {}, "Exercise 7.6: a second tower, fewer seconds and shots as the level rises"},
     };
-    info.create = [feedback](kit::Context& context) {
+    info.create = [feedback](kit::Context& context) -> std::unique_ptr<kit::Game> {
+        if (context.options.GetBool("two_player") && context.options.GetInt("level") > 1) {
+            std::fprintf(stderr, "two_player: the levels of Exercise 7.6 are for one player (level=%d)\n",
+                         context.options.GetInt("level"));
+            return nullptr;
+        }
         return std::make_unique<CannonGame>(context, feedback(context));
     };
     info.demoKeys = "0-40:up,60:space,120:space,180:space,240:space";

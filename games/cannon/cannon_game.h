@@ -1,8 +1,9 @@
 // The Cannon Game (the book's Chapter 7; games.md section 4): the rules. Knock the tower of books down within
 // 60 seconds without overheating the cannon. Keys drive and aim the cannon and fire; each shot heats the
-// barrel, which cools by 1/64 each tick and explodes at 150 degrees. How collisions are heard (and seen) is a
-// strategy, CollisionFeedback: the Chapter 7 version polls velocities, Chapter 8's (cannon-stars) listens to
-// the engine's contacts.
+// barrel, which cools by 1/64 each tick and explodes at 150 degrees. With the option two_player (Exercise 7.5)
+// two cannons face each other across a wall of books, each with its own keys and heat, and the first to hit
+// the other cannon ten times wins. How collisions are heard (and seen) is a strategy, CollisionFeedback: the
+// Chapter 7 version polls velocities, Chapter 8's (cannon-stars) listens to the engine's contacts.
 #pragma once
 
 #include "cannon_objects.h"
@@ -40,11 +41,23 @@ class VelocityFeedback : public CollisionFeedback {
 /// The sound of an object kind hitting something: thump (balls, wheels), thump2 (books, mount), clang (barrel).
 const char* ImpactSound(CannonObject::Kind kind);
 
+/// One player's cannon: its heat, shots and (two players) hits.
+struct CannonPlayer {
+    float temperature = 0.0f;    ///< degrees
+    float maxTemperature = 0.0f; ///< degrees, the highest since the start
+    int shots = 0;
+    int hits = 0;            ///< two players: this player's balls that touched the other cannon
+    int lastShot = -1000000; ///< ms on the kit's timer
+};
+
 class CannonGame : public kit::Game {
   public:
-    enum class Phase { Playing, Won, Lost };
+    /// Won and Lost are the one-player game's; two players end Won (someone won) or Draw.
+    enum class Phase { Playing, Won, Lost, Draw };
+    /// Players (and their cannons) of the two-player game; the one-player game has only player 0.
+    static constexpr int left = 0, right = 1;
 
-    /// Reads the options polygon_barrel, ball_lifetime, crush_explodes, rocket_jump and level.
+    /// Reads the options polygon_barrel, ball_lifetime, crush_explodes, rocket_jump, two_player and level.
     CannonGame(kit::Context& context, std::unique_ptr<CollisionFeedback> feedback);
 
     // ---- init / update: the Object World ----
@@ -60,9 +73,17 @@ class CannonGame : public kit::Game {
 
     Phase GetPhase() const { return state_; }
     const CannonObjectWorld& Objects() const { return *objects_; }
-    float Temperature() const { return temperature_; }
-    float MaxTemperature() const { return maxTemperature_; }
-    int Shots() const { return shots_; }
+    bool TwoPlayer() const { return twoPlayer_; }
+    int PlayerCount() const { return twoPlayer_ ? 2 : 1; }
+    const CannonPlayer& Player(int player) const { return players_[player]; }
+    /// The player on the arrow keys and Space: the only one, or the right one of two.
+    int ArrowPlayer() const { return twoPlayer_ ? right : left; }
+    float Temperature(int player = 0) const { return players_[player].temperature; }
+    float MaxTemperature(int player = 0) const { return players_[player].maxTemperature; }
+    /// Shots fired by all players.
+    int Shots() const { return players_[0].shots + players_[1].shots; }
+    /// Two players: the winner (left or right), -1 while playing or after a draw.
+    int Winner() const { return winner_; }
     /// Seconds on the level clock (it stops at game over).
     float Seconds() const;
     /// Books whose centre is above a quarter of the screen height.
@@ -70,31 +91,46 @@ class CannonGame : public kit::Game {
 
     /// Temperature at which the cannon explodes, degrees.
     static constexpr float explodeTemperature = 150.0f;
+    /// Two players: hits that win, and the time limit (s) after which the one with more hits wins.
+    static constexpr int hitsToWin = 10;
+    static constexpr int twoPlayerSeconds = 180;
+    /// Two players: layers of the wall of books (two books wide) between the cannons.
+    static constexpr int wallLayers = 3;
+    /// Two players: each platform's width as a share of the screen's, and each cannon's distance from its side, px.
+    static constexpr float twoPlayerLedge = 0.4f;
+    static constexpr float twoPlayerCannonX = 150.0f;
+    /// "left", "right" or (any other) "none".
+    static const char* SideName(int player);
 
   private:
     void Start();
-    void Fire();
-    void Explode();
-    void GameOver(bool won);
+    void Control(int player, kit::Key key);
+    void Fire(int player);
+    void Explode(int player);
+    void GameOver(Phase phase);
+    void UpdateOnePlayer();
+    void UpdateTwoPlayers();
+    void DrawOnePlayerHud(kit::RenderWorld& render) const;
+    void DrawTwoPlayerHud(kit::RenderWorld& render) const;
+    void DrawThermometer(kit::RenderWorld& render, float x, const CannonPlayer& player) const;
 
     kit::Context& context_;
     std::unique_ptr<CollisionFeedback> feedback_;
     std::unique_ptr<CannonObjectWorld> objects_;
     Phase state_ = Phase::Playing;
-    float temperature_ = 0.0f;
-    float maxTemperature_ = 0.0f;
-    int shots_ = 0;
-    int lastShot_ = -1000000; // ms
-    int lastTick_ = 0;        // ms, the once-a-second tick sound
-    int tick_ = 0;            // ticks since the start of this game
-    int timeLimit_ = 60;      // s
-    int shotLimit_ = 0;       // 0 = none (levels)
+    CannonPlayer players_[2];
+    int winner_ = -1;
+    int lastTick_ = 0;   // ms, the once-a-second tick sound
+    int tick_ = 0;       // ticks since the start of this game
+    int timeLimit_ = 60; // s
+    int shotLimit_ = 0;  // 0 = none (levels)
     int layers_ = 12;
     int extraLayers_ = 0; // a second tower (levels)
     bool polygonBarrel_ = false;
     float ballLifetime_ = 0.0f; // s, 0 = for ever
     bool crushExplodes_ = false;
     bool rocketJump_ = false;
+    bool twoPlayer_ = false; // Exercise 7.5
 };
 
 /// The program `cannon`: name, settings, options and how to make the game (with `feedback` making its

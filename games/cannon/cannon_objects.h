@@ -1,11 +1,12 @@
 // The Cannon Game (the book's Chapter 7; games.md section 4): the Object World. Every game object -- book,
 // cannonball, and the cannon's mount, barrel and wheels -- is created in parallel in the Physics World, its
-// body's userData pointing back at it. The cannon is four bodies in collision group -42 held by two wheel
-// joints and a revolute joint (Section 7.4).
+// body's userData pointing back at it. A cannon is four bodies in one collision group (-42; the second cannon
+// of the two-player game -43) held by two wheel joints and a revolute joint (Section 7.4).
 #pragma once
 
 #include "book_world.h"
 
+#include <cstdint>
 #include <list>
 #include <memory>
 
@@ -18,6 +19,8 @@ struct CannonObject {
     Body* body = nullptr; ///< its Physics World body (userData points back here)
     int look = 0;         ///< which coloured sprite a book is drawn with
     int born = 0;         ///< tick of creation (cannonballs vanish after ball_lifetime)
+    int owner = -1;       ///< the cannon a part belongs to or a ball was fired by (0, 1); -1 for books
+    bool scored = false;  ///< a ball that has already scored its hit (two players: one hit per ball)
     Vec2 lastVelocity;    ///< m/s at the previous tick, for the Chapter 7 collision sounds
 };
 
@@ -30,6 +33,18 @@ struct CannonSetup {
     bool limits = true;         ///< the barrel's revolute limits [-pi/4, 0] (off for rocket jumping)
     float muzzle = 85.0f;       ///< px from the barrel's centre where a ball appears
     float recoil = 0.5f;        ///< recoil impulse on the barrel as a share of the shot's
+    int16_t group = -42;        ///< collision group of its parts (negative: they never collide with each other)
+};
+
+/// One assembled cannon: its four parts and three joints (Section 7.4).
+struct Cannon {
+    CannonSetup setup;
+    CannonObject* mount = nullptr;
+    CannonObject* barrel = nullptr;
+    CannonObject* wheels[2] = {nullptr, nullptr};
+    WheelJoint* wheelJoints[2] = {nullptr, nullptr};
+    RevoluteJoint* barrelJoint = nullptr; ///< nullptr once exploded
+    bool exploded = false;
 };
 
 class CannonObjectWorld {
@@ -37,30 +52,42 @@ class CannonObjectWorld {
     /// Impulse on a fired cannonball, Physics World units (N s).
     static constexpr float shotImpulse = 200.0f;
 
-    /// The world of the Getting Started edges plus the ledge at 62 px from x = 0 to width/2.
+    /// The world of the Getting Started edges (the game adds its ledges).
     CannonObjectWorld(float width, float height);
     ~CannonObjectWorld();
     CannonObjectWorld(const CannonObjectWorld&) = delete;
     CannonObjectWorld& operator=(const CannonObjectWorld&) = delete;
 
+    /// A ledge: an edge at height `y` px from x = `fromX` to `toX` px (drawn into the background).
+    void AddLedge(float fromX, float toX, float y);
     /// The tower: `layers` layers at base x (px), even layers two books at x and x + 60, odd ones one at x + 30.
     void BuildTower(float x, int layers, int firstLook = 0);
-    /// Assembles the cannon (games.md section 4).
-    void BuildCannon(const CannonSetup& setup);
+    /// A wall of books standing on the ground: `columns` side by side centred on x (px), `layers` high.
+    void BuildWall(float x, int layers, int columns, int firstLook = 0);
+    /// Assembles a cannon (games.md section 4) and returns its index (0 for the first).
+    int BuildCannon(const CannonSetup& setup);
+    int CannonCount() const { return cannonCount_; }
+    const Cannon& GetCannon(int cannon = 0) const { return cannons_[cannon]; }
 
+    // Each of these acts on cannon `cannon` (0: the first built).
     /// Both wheel motors enabled at `speed` rad/s (+2 drives left), or off when `enabled` is false.
-    void Drive(float speed, bool enabled = true);
+    void Drive(float speed, bool enabled = true, int cannon = 0);
     /// Turns the barrel in place by `delta` rad (counter-clockwise), kept within its limits when it has them.
-    void TurnBarrel(float delta);
+    void TurnBarrel(float delta, int cannon = 0);
     /// The barrel's angle above the horizontal towards its facing, relative to the mount, rad.
-    float BarrelAngle() const;
+    float BarrelAngle(int cannon = 0) const;
     /// Where a ball would appear, px.
-    Vec2 MuzzlePoint() const;
+    Vec2 MuzzlePoint(int cannon = 0) const;
     /// Fires a ball from the muzzle with the shot's impulse and the recoil on the barrel; returns it.
-    CannonObject* Fire(int tick);
+    CannonObject* Fire(int tick, int cannon = 0);
     /// Destroys the three joints, flings the parts apart and puts them in group 0 (Section 7.5).
-    void Explode();
-    bool Exploded() const { return exploded_; }
+    void Explode(int cannon = 0);
+    bool Exploded(int cannon = 0) const { return cannons_[cannon].exploded; }
+    /// The mount's centre, px.
+    Vec2 CannonPosition(int cannon = 0) const;
+    /// Exercise 7.5: balls fired by `shooter` touching another cannon's parts for the first time. Each ball
+    /// scores once (it is marked `scored`); returns how many scored now.
+    int ScoreHits(int shooter);
 
     /// Destroys an object and its body.
     void Destroy(CannonObject* object);
@@ -74,7 +101,7 @@ class CannonObjectWorld {
     World& Physics() { return *world_; }
     const World& Physics() const { return *world_; }
     Body* Ground() const { return ground_; }
-    const CannonSetup& Setup() const { return setup_; }
+    const CannonSetup& Setup(int cannon = 0) const { return cannons_[cannon].setup; }
 
   private:
     CannonObject& Add(CannonObject::Kind kind, int look = 0);
@@ -82,10 +109,8 @@ class CannonObjectWorld {
     std::unique_ptr<World> world_;
     Body* ground_ = nullptr;
     std::list<CannonObject> objects_; // a list: bodies keep pointers to their objects
-    CannonSetup setup_;
-    WheelJoint* wheelJoints_[2] = {nullptr, nullptr};
-    RevoluteJoint* barrelJoint_ = nullptr;
-    bool exploded_ = false;
+    Cannon cannons_[2];
+    int cannonCount_ = 0;
 };
 
 } // namespace tumble::games

@@ -1,6 +1,6 @@
 // The Cannon Game: drawing (the Render World side). The Object World says what is where; each object is
 // drawn as its sprite at its body's position and angle, then the HUD (thermometer and stopwatch, placed from
-// the top of the screen) and the messages.
+// the top of the screen; with two players a thermometer and the hits on either side) and the messages.
 #include "cannon_game.h"
 
 #include <cmath>
@@ -10,8 +10,12 @@ namespace tumble::games {
 
 void CannonGame::Draw(kit::RenderWorld& render) {
     using Kind = CannonObject::Kind;
-    render.SetBackground("background");
-    const float facing = objects_->Setup().facing;
+    render.SetBackground(twoPlayer_ ? "background2" : "background");
+    // The kit clears each frame to the background set by the previous one, so the first frame of a two-player
+    // game (and a screenshot of it) would show the one-player platform: paint ours over it.
+    if (twoPlayer_)
+        render.DrawTop("background2",
+                       {0.5f * static_cast<float>(render.Width()), 0.5f * static_cast<float>(render.Height())});
     // Books and balls, then the cannon: wheels behind the mount, the barrel on top.
     for (Kind kind : {Kind::Book, Kind::Ball, Kind::Wheel, Kind::Mount, Kind::Barrel})
         for (const CannonObject& o : objects_->Objects()) {
@@ -33,23 +37,37 @@ void CannonGame::Draw(kit::RenderWorld& render) {
                     render.Draw("mount", at + kit::PW2RW(Mul(b->GetTransform().q, Vec2(0.0f, -3.2f))), angle);
                     break;
                 case Kind::Barrel:
-                    render.Draw(objects_->Setup().polygonBarrel ? "taperedbarrel" : "barrel", at, angle, facing, 1.0f);
+                    render.Draw(objects_->Setup(o.owner).polygonBarrel ? "taperedbarrel" : "barrel", at, angle,
+                                objects_->Setup(o.owner).facing, 1.0f);
                     break;
             }
         }
     feedback_->Draw(render, context_.timer.Time());
 
+    if (twoPlayer_)
+        DrawTwoPlayerHud(render);
+    else
+        DrawOnePlayerHud(render);
+}
+
+void CannonGame::DrawThermometer(kit::RenderWorld& render, float x, const CannonPlayer& player) const {
+    // The sprite is 280 px wide with its scale from 25 px (0 degrees) to 281 px (178); `x` is its left edge.
+    render.DrawTop("thermometer", {x + 140.0f, 40.0f});
+    const auto needleX = [x](float t) { return x + 25.0f + std::min(300.0f, 256.0f * t / 178.0f); };
+    render.DrawTop("maxneedle", {needleX(player.maxTemperature), 40.0f - 14.0f});
+    render.DrawTop("needle", {needleX(player.temperature), 40.0f - 14.0f});
+}
+
+void CannonGame::DrawOnePlayerHud(kit::RenderWorld& render) const {
     // The HUD: thermometer with the current and maximum needles, the stopwatch.
-    render.DrawTop("thermometer", {140.0f, 40.0f});
-    const auto needleX = [](float t) { return 25.0f + std::min(300.0f, 256.0f * t / 178.0f); };
-    render.DrawTop("maxneedle", {needleX(maxTemperature_), 40.0f - 14.0f});
-    render.DrawTop("needle", {needleX(temperature_), 40.0f - 14.0f});
+    const CannonPlayer& player = players_[0];
+    DrawThermometer(render, 0.0f, player);
     render.DrawTop("stopwatch", {350.0f, 70.0f - 6.0f});
     render.DrawTop("stopwatchhand", {350.0f, 70.0f}, -Seconds() / 60.0f * 2.0f * pi);
 
     const float w = static_cast<float>(render.Width()), h = static_cast<float>(render.Height());
     kit::TextStyle info{17.0f, {255, 255, 255, 230}, kit::Align::Right, false, true};
-    render.DrawTextTop("Shots: " + std::to_string(shots_), {w - 20.0f, 14.0f}, info);
+    render.DrawTextTop("Shots: " + std::to_string(player.shots), {w - 20.0f, 14.0f}, info);
     if (state_ == Phase::Playing) {
         render.DrawTextTop("\u2191\u2193 aim    \u2190\u2192 drive    Backspace stop    Space fire    Esc quit",
                            {w - 20.0f, 40.0f}, info);
@@ -61,8 +79,44 @@ void CannonGame::Draw(kit::RenderWorld& render) {
     render.DrawText(won ? "You Win!" : (objects_->Exploded() ? "Kaboom! You Lose" : "Out of time"),
                     {0.5f * w, 0.62f * h}, big);
     char line[96];
-    std::snprintf(line, sizeof line, "%d shot%s in %.1f seconds", shots_, shots_ == 1 ? "" : "s",
+    std::snprintf(line, sizeof line, "%d shot%s in %.1f seconds", player.shots, player.shots == 1 ? "" : "s",
                   static_cast<double>(Seconds()));
+    kit::TextStyle small{26.0f, {255, 255, 255, 240}, kit::Align::Center, false, true};
+    render.DrawText(line, {0.5f * w, 0.62f * h - 50.0f}, small);
+    render.DrawText("Enter to play again", {0.5f * w, 0.62f * h - 90.0f}, small);
+}
+
+void CannonGame::DrawTwoPlayerHud(kit::RenderWorld& render) const {
+    // Exercise 7.5: each player's thermometer and hits on their own side, the stopwatch between them.
+    const float w = static_cast<float>(render.Width()), h = static_cast<float>(render.Height());
+    DrawThermometer(render, 10.0f, players_[left]);
+    DrawThermometer(render, w - 290.0f, players_[right]);
+    render.DrawTop("stopwatch", {0.5f * w, 70.0f - 6.0f});
+    render.DrawTop("stopwatchhand", {0.5f * w, 70.0f}, -Seconds() / 60.0f * 2.0f * pi);
+
+    kit::TextStyle hits{26.0f, {255, 255, 255, 240}, kit::Align::Left, true, true};
+    kit::TextStyle info{15.0f, {255, 255, 255, 230}, kit::Align::Left, false, true};
+    char line[64];
+    std::snprintf(line, sizeof line, "Hits: %d  (shots %d)", players_[left].hits, players_[left].shots);
+    render.DrawTextTop(line, {20.0f, 70.0f}, hits);
+    std::snprintf(line, sizeof line, "(shots %d)  Hits: %d", players_[right].shots, players_[right].hits);
+    hits.align = kit::Align::Right;
+    render.DrawTextTop(line, {w - 20.0f, 70.0f}, hits);
+    if (state_ == Phase::Playing) {
+        render.DrawTextTop("W S aim   A D drive   Q stop   F fire", {20.0f, 104.0f}, info);
+        info.align = kit::Align::Right;
+        render.DrawTextTop("\u2191\u2193 aim   \u2190\u2192 drive   Backspace stop   Space fire", {w - 20.0f, 104.0f},
+                           info);
+        return;
+    }
+    const bool won = state_ == Phase::Won;
+    kit::TextStyle big{60.0f, won ? kit::Color{255, 240, 150, 255} : kit::Color{255, 220, 200, 255}, kit::Align::Center,
+                       true, true};
+    const std::string message = !won ? "A Draw!" : winner_ == left ? "Left Player Wins!" : "Right Player Wins!";
+    render.DrawText(message, {0.5f * w, 0.62f * h}, big);
+    const bool kaboom = objects_->Exploded(left) || objects_->Exploded(right);
+    std::snprintf(line, sizeof line, "%s%d : %d hits in %.1f seconds", kaboom ? "Kaboom!  " : "", players_[left].hits,
+                  players_[right].hits, static_cast<double>(Seconds()));
     kit::TextStyle small{26.0f, {255, 255, 255, 240}, kit::Align::Center, false, true};
     render.DrawText(line, {0.5f * w, 0.62f * h - 50.0f}, small);
     render.DrawText("Enter to play again", {0.5f * w, 0.62f * h - 90.0f}, small);
