@@ -10,9 +10,11 @@ namespace tumble {
 
 namespace {
 
-// The largest separation of poly2 from the face planes of poly1, and which face gives it.
+// The largest separation of poly2 from the face planes of poly1, and which face gives it. Stops at the first face
+// that separates by more than `enough`: the caller only needs to know that the polygons are apart, and most
+// contacts of the broad phase's fat boxes are (a drum's or a pile's neighbours).
 float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Transform& xf1, const PolygonShape* poly2,
-                        const Transform& xf2) {
+                        const Transform& xf2, float enough) {
     const int32_t count1 = poly1->m_count;
     const int32_t count2 = poly2->m_count;
     const Vec2* n1s = poly1->m_normals;
@@ -34,6 +36,7 @@ float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Tra
         if (si > maxSeparation) {
             maxSeparation = si;
             bestIndex = i;
+            if (si > enough) break;
         }
     }
     *edgeIndex = bestIndex;
@@ -80,11 +83,11 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
     const float totalRadius = polyA->m_radius + polyB->m_radius;
 
     int32_t edgeA = 0;
-    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB);
+    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB, totalRadius);
     if (separationA > totalRadius) return;
 
     int32_t edgeB = 0;
-    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA);
+    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA, totalRadius);
     if (separationB > totalRadius) return;
 
     // Prefer A's face unless B's is clearly better, so the reference face does not flicker between two
