@@ -1,7 +1,11 @@
 // Cannon Game scenarios (games.md section 4): the tower stands and the game is lost on time, rapid fire
-// overheats and explodes the cannon, Enter restarts, the barrel keeps to [0, 45] degrees, every option runs.
+// overheats and explodes the cannon, Enter restarts, the barrel keeps to [0, 45] degrees, every option runs,
+// and a scripted player wins within 60 s.
 #include "cannon_game.h"
 #include "game_harness.h"
+
+#include <cstdio>
+#include <string>
 
 using tumble::games::CannonGame;
 using tumble::games::CannonInfo;
@@ -120,4 +124,48 @@ TEST(Cannon, DrivingOffTheLedgeAndFiringExplodesTheCannon) {
     EXPECT_EQ(cannon.Objects().Physics().GetJointCount(), 0);
     EXPECT_EQ(cannon.State(), "lost");
     EXPECT_EQ(h.sound.PlayCount("lose"), 1);
+}
+
+// The scripted player: holds the up arrow (the barrel at its 45-degree limit, where the creep of README's
+// "Known" cannot lower it) and fires every `interval` ticks from tick `first`. The shots fly over the tower,
+// come back off the right-hand wall and hammer the tower from above and behind. Heat: 50 degrees a shot
+// cooling by 1/64 a tick settles at 50 / (1 - (63/64)^n) just after a shot, which stays under 150 degrees
+// for n >= 26 ticks; at 76 ticks it peaks at 71 degrees.
+std::string UpAndFireEvery(int first, int interval) {
+    std::string keys = "0-3599:up";
+    for (int t = first; t < 3600; t += interval)
+        keys.append(",").append(std::to_string(t)).append(":space"); // (appends: g++ 12's -Wrestrict misfires on +)
+    return keys;
+}
+
+TEST(Cannon, AScriptedPlayerKnocksTheTowerDownAndWinsWithin60Seconds) {
+    const RunResult r = Cannon({"--ticks", "3600", "--keys", UpAndFireEvery(90, 76)});
+    ASSERT_EQ(r.code, 0);
+    EXPECT_EQ(r.Field("state"), "won");
+    EXPECT_LT(r.Number("seconds"), 60.0);
+    EXPECT_EQ(r.Field("exploded"), "false");
+    EXPECT_EQ(r.Number("books_standing"), 0);
+    EXPECT_LT(r.Number("max_temperature"), 100.0);
+    EXPECT_EQ(r.Number("sounds", "win"), 1);
+    std::printf("won in %g s with %g shots\n", r.Number("seconds"), r.Number("shots"));
+}
+
+TEST(Cannon, TheScriptedPlayerWinsFromMostStartingTicks) {
+    // Where the last books come to rest is chaotic (one tick earlier or later and a pile against the wall may
+    // keep a book 10 px above the quarter line), so the claim is about the script, not one replay: started
+    // at any of five ticks it wins at least three times, and never overheats.
+    int wins = 0;
+    for (int first : {90, 100, 110, 120, 130}) {
+        const RunResult r = Cannon({"--ticks", "3600", "--keys", UpAndFireEvery(first, 76)});
+        ASSERT_EQ(r.code, 0);
+        EXPECT_EQ(r.Field("exploded"), "false") << first;
+        const bool won = r.Field("state") == "won";
+        wins += won;
+        if (won) {
+            EXPECT_LT(r.Number("seconds"), 60.0);
+        }
+        std::printf("first shot at tick %d: %s in %g s, %g shots, %g books standing\n", first, r.Field("state").c_str(),
+                    r.Number("seconds"), r.Number("shots"), r.Number("books_standing"));
+    }
+    EXPECT_GE(wins, 3);
 }
