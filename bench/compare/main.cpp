@@ -3,8 +3,9 @@
 // CPU time (the machine is shared, so wall clock is printed but not used for ratios), the first step of each
 // run excluded, median over the runs; the engines take turns within each run so that load changes hit all.
 //
-//   bench-compare [--scene NAME[,NAME...]|all] [--runs N] [--steps N] [--engines tumble,box2d,chipmunk]
-//                 [--scaling] [--scaling-only] [--scaling-steps N] [--scaling-max N] [--small] [--no-sleep]
+//   bench-compare [--scene NAME[,NAME...]|all] [--runs N] [--steps N]
+//                 [--engines tumble,tumble-best,box2d,chipmunk] [--best V,P] [--scaling] [--scaling-only]
+//                 [--scaling-steps N] [--scaling-max N] [--small] [--no-sleep]
 //                 [--out PREFIX]
 #include <algorithm>
 #include <cstdarg>
@@ -40,6 +41,9 @@ struct Options {
     bool small = false;
     bool sleep = true;
     std::string out;
+    // "tumble-best": Tumble at its own recommended iteration counts (spec/bench.md's second Tumble line).
+    int bestVelocityIterations = 6;
+    int bestPositionIterations = 2;
 };
 
 std::vector<std::string> Split(const std::string& s) {
@@ -57,6 +61,8 @@ double Now(clockid_t clock) {
     return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
 double Median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -66,7 +72,7 @@ double Median(std::vector<double> v) {
 
 std::unique_ptr<tb::SceneRunner> MakeRunner(const std::string& engine, const tb::Scene& scene,
                                             const tb::StepSettings& settings) {
-    if (engine == "tumble") return std::make_unique<tb::TumbleRunner>(scene, settings);
+    if (engine == "tumble" || engine == "tumble-best") return std::make_unique<tb::TumbleRunner>(scene, settings);
     if (engine == "box2d") return std::make_unique<tb::Box2DRunner>(scene, settings);
     if (engine == "chipmunk") return std::make_unique<tb::ChipmunkRunner>(scene, settings);
     return nullptr;
@@ -115,7 +121,14 @@ std::vector<Result> RunScene(const tb::Scene& scene, const Options& opt, const t
         for (std::size_t e = 0; e < opt.engines.size(); ++e) {
             double c = 0.0, w = 0.0;
             std::string name;
-            RunOnce(opt.engines[e], scene, settings, steps, &c, &w, &results[e].quality, &name);
+            const bool best = opt.engines[e] == "tumble-best";
+            tb::StepSettings engineSettings = settings;
+            if (best) {
+                engineSettings.velocityIterations = opt.bestVelocityIterations;
+                engineSettings.positionIterations = opt.bestPositionIterations;
+            }
+            RunOnce(opt.engines[e], scene, engineSettings, steps, &c, &w, &results[e].quality, &name);
+            if (best) name += Format(" %d/%d", opt.bestVelocityIterations, opt.bestPositionIterations);
             cpu[e].push_back(c);
             wall[e].push_back(w);
             results[e].engine = name;
@@ -140,7 +153,6 @@ std::vector<Result> RunScene(const tb::Scene& scene, const Options& opt, const t
     return results;
 }
 
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string Format(const char* format, ...) {
     char buffer[512];
     va_list args;
@@ -251,7 +263,12 @@ int main(int argc, char** argv) {
             ok = ParseInt(argv[++i], &opt.scalingSteps);
         else if (arg == "--scaling-max" && hasValue)
             ok = ParseInt(argv[++i], &opt.scalingMax);
-        else if (arg == "--out" && hasValue)
+        else if (arg == "--best" && hasValue) {
+            const std::vector<std::string> counts = Split(argv[++i]);
+            ok = counts.size() == 2 && ParseInt(counts[0].c_str(), &opt.bestVelocityIterations) &&
+                 ParseInt(counts[1].c_str(), &opt.bestPositionIterations) && opt.bestVelocityIterations > 0 &&
+                 opt.bestPositionIterations >= 0;
+        } else if (arg == "--out" && hasValue)
             opt.out = argv[++i];
         else if (arg == "--scaling")
             opt.scaling = true;
@@ -265,7 +282,8 @@ int main(int argc, char** argv) {
             ok = false;
         if (!ok) {
             std::fprintf(stderr, "usage: bench-compare [--scene NAME[,NAME...]] [--runs N] [--steps N] "
-                                 "[--engines tumble,box2d,chipmunk] [--scaling] [--scaling-only] [--scaling-steps N] "
+                                 "[--engines tumble,tumble-best,box2d,chipmunk] [--best V,P] [--scaling] "
+                                 "[--scaling-only] [--scaling-steps N] "
                                  "[--scaling-max N] [--small] [--no-sleep] [--out PREFIX]\nscenes:");
             for (const std::string& n : tb::SceneNames())
                 std::fprintf(stderr, " %s", n.c_str());
@@ -282,8 +300,9 @@ int main(int argc, char** argv) {
             if (n != "spinner") opt.scenes.push_back(n);
     }
     for (const std::string& e : opt.engines) {
-        if (e != "tumble" && e != "box2d" && e != "chipmunk") {
-            std::fprintf(stderr, "bench-compare: unknown engine '%s' (tumble, box2d, chipmunk)\n", e.c_str());
+        if (e != "tumble" && e != "tumble-best" && e != "box2d" && e != "chipmunk") {
+            std::fprintf(stderr, "bench-compare: unknown engine '%s' (tumble, tumble-best, box2d, chipmunk)\n",
+                         e.c_str());
             return 2;
         }
     }

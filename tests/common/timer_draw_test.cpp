@@ -34,6 +34,19 @@ TEST(Timer, ResetStartsAgainFromZero) {
     EXPECT_GE(timer.GetMilliseconds(), 0.0f);
 }
 
+TEST(Timer, LapMeasuresEachPhaseAndRestarts) {
+    tumble::Timer timer;
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    const float first = timer.Lap();
+    EXPECT_GE(first, 15.0f);
+    // The next lap starts at the end of the first: an immediate lap is short, not the total.
+    const float second = timer.Lap();
+    EXPECT_GE(second, 0.0f);
+    EXPECT_LT(second, first);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    EXPECT_GE(timer.Lap(), 10.0f);
+}
+
 TEST(Color, ConstructAndSet) {
     constexpr tumble::Color opaque(0.25f, 0.5f, 0.75f);
     EXPECT_EQ(opaque.r, 0.25f);

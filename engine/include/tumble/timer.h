@@ -15,6 +15,9 @@ class Timer {
     void Reset();
     /// Time since construction or the last Reset (ms); never negative and never decreasing.
     float GetMilliseconds() const;
+    /// Time since construction, the last Reset or the last Lap (ms), and restarts from now: one clock read per
+    /// phase when timing consecutive phases (the per-step profile reads the clock a few times per island).
+    float Lap();
 
   private:
     std::int64_t start_ = 0; // steady_clock ticks (ns on common platforms)

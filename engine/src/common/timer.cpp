@@ -19,6 +19,13 @@ void Timer::Reset() {
     start_ = Now();
 }
 
+float Timer::Lap() {
+    const std::int64_t now = Now();
+    const Clock::duration elapsed(static_cast<Clock::rep>(now - start_));
+    start_ = now;
+    return std::chrono::duration<float, std::milli>(elapsed).count();
+}
+
 float Timer::GetMilliseconds() const {
     const Clock::duration elapsed(static_cast<Clock::rep>(Now() - start_));
     return std::chrono::duration<float, std::milli>(elapsed).count();

@@ -292,15 +292,17 @@ void World::Step(float timeStep, int32_t velocityIterations, int32_t positionIte
         positionIterations = Max(positionIterations, int32_t(0));
     }
 
-    Timer stepTimer;
+    // One stopwatch read per phase: the laps add up to the step's time.
+    Timer lap;
     m_profile = Profile{};
+    float stepTime = 0.0f;
 
     // Fixtures created since the last step need their pairs.
     if (m_newContacts) {
-        Timer timer;
         m_contactManager.FindNewContacts();
         m_newContacts = false;
-        m_profile.broadphase += timer.GetMilliseconds();
+        m_profile.broadphase += lap.Lap();
+        stepTime += m_profile.broadphase;
     }
 
     m_locked = true;
@@ -314,30 +316,28 @@ void World::Step(float timeStep, int32_t velocityIterations, int32_t positionIte
     step.warmStarting = m_warmStarting;
 
     // The narrow phase: update the contacts.
-    {
-        Timer timer;
-        m_contactManager.Collide();
-        m_profile.collide = timer.GetMilliseconds();
-    }
+    m_contactManager.Collide();
+    m_profile.collide = lap.Lap();
+    stepTime += m_profile.collide;
 
     // The solver: islands, velocities, positions, sleep.
     if (m_stepComplete && step.dt > 0.0f) {
-        Timer timer;
         Solve(step);
-        m_profile.solve = timer.GetMilliseconds();
+        m_profile.solve = lap.Lap();
+        stepTime += m_profile.solve;
     }
 
     // Continuous collision.
     if (m_continuousPhysics && step.dt > 0.0f) {
-        Timer timer;
         SolveTOI(step);
-        m_profile.solveTOI = timer.GetMilliseconds();
+        m_profile.solveTOI = lap.Lap();
+        stepTime += m_profile.solveTOI;
     }
 
     if (step.dt > 0.0f) m_inv_dt0 = step.inv_dt;
     if (m_clearForces) ClearForces();
     m_locked = false;
-    m_profile.step = stepTimer.GetMilliseconds();
+    m_profile.step = stepTime + lap.Lap();
 }
 
 void World::ClearForces() {

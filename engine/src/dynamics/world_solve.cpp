@@ -195,17 +195,16 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
         joints[i]->InitVelocityConstraints(data);
         if (step.warmStarting) joints[i]->WarmStart(data);
     }
-    profile->solveInit += timer.GetMilliseconds();
+    profile->solveInit += timer.Lap();
 
     // The velocity phase: sequential impulses.
-    timer.Reset();
     for (int32_t it = 0; it < step.velocityIterations; ++it) {
         for (int32_t i = 0; i < jointCount; ++i)
             joints[i]->SolveVelocityConstraints(data);
         SolveContactVelocities(states, vcs, contactCount);
     }
     StoreContactImpulses(vcs, contactCount, contacts);
-    profile->solveVelocity += timer.GetMilliseconds();
+    profile->solveVelocity += timer.Lap();
 
     // Integrate positions, capping the motion per step for numerical safety.
     for (int32_t i = 0; i < bodyCount; ++i) {
@@ -222,8 +221,8 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
         state.w = w;
     }
 
-    // The position phase: non-linear Gauss-Seidel, stopping as soon as the overlap is within tolerance.
-    timer.Reset();
+    // The position phase (its time includes the integration above): non-linear Gauss-Seidel, stopping as soon
+    // as the overlap is within tolerance.
     bool positionSolved = false;
     for (int32_t it = 0; it < step.positionIterations; ++it) {
         const bool contactsOkay = SolveContactPositions(states, pcs, contactCount);
@@ -235,7 +234,7 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
             break;
         }
     }
-    profile->solvePosition += timer.GetMilliseconds();
+    profile->solvePosition += timer.Lap();
 
     // Back to the bodies.
     for (int32_t i = 0; i < bodyCount; ++i) {
