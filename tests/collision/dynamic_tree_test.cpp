@@ -418,14 +418,14 @@ TEST(DynamicTree, LeavingTheFatAABBReinsertsStretchedAlongTheDisplacement) {
     const int32_t a = tree.CreateProxy(Box(0, 0, 1, 1), nullptr);
     tree.CreateProxy(Box(5, 5, 6, 6), nullptr);
     tree.ClearMoved(a);
-    // Moved by (0.3, -0.2): the new fat box is the margin all round, plus 4x the displacement on the side
-    // it moves towards (x up, y down).
+    // Moved by (0.3, -0.2): the new fat box is the margin all round, plus aabbMultiplier times the displacement
+    // on the side it moves towards (x up, y down).
     EXPECT_TRUE(tree.MoveProxy(a, Box(0.3f, -0.2f, 1.3f, 0.8f), Vec2(0.3f, -0.2f)));
     EXPECT_TRUE(tree.WasMoved(a));
     const AABB& fat = tree.GetFatAABB(a);
     EXPECT_FLOAT_EQ(fat.lowerBound.x, 0.3f - 0.1f);
-    EXPECT_FLOAT_EQ(fat.upperBound.x, 1.3f + 0.1f + 4.0f * 0.3f);
-    EXPECT_FLOAT_EQ(fat.lowerBound.y, -0.2f - 0.1f - 4.0f * 0.2f);
+    EXPECT_FLOAT_EQ(fat.upperBound.x, 1.3f + 0.1f + tumble::aabbMultiplier * 0.3f);
+    EXPECT_FLOAT_EQ(fat.lowerBound.y, -0.2f - 0.1f - tumble::aabbMultiplier * 0.2f);
     EXPECT_FLOAT_EQ(fat.upperBound.y, 0.8f + 0.1f);
     // The predicted motion is covered: the next step along the same path needs no re-insertion.
     EXPECT_FALSE(tree.MoveProxy(a, Box(0.6f, -0.4f, 1.6f, 0.6f), Vec2(0.3f, -0.2f)));
@@ -435,7 +435,7 @@ TEST(DynamicTree, AStretchedFatAABBShrinksWhenTheProxyStops) {
     DynamicTree tree;
     const int32_t a = tree.CreateProxy(Box(0, 0, 1, 1), nullptr);
     EXPECT_TRUE(tree.MoveProxy(a, Box(2, 0, 3, 1), Vec2(2, 0)));
-    EXPECT_FLOAT_EQ(tree.GetFatAABB(a).upperBound.x, 3.1f + 8.0f);
+    EXPECT_FLOAT_EQ(tree.GetFatAABB(a).upperBound.x, 3.1f + tumble::aabbMultiplier * 2.0f);
     // Stopped inside the stretched box: too large now (beyond 4 margins of a fresh one), so refitted.
     EXPECT_TRUE(tree.MoveProxy(a, Box(2, 0, 3, 1), Vec2(0, 0)));
     EXPECT_FLOAT_EQ(tree.GetFatAABB(a).upperBound.x, 3.1f);

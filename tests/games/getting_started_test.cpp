@@ -42,7 +42,10 @@ TEST(GettingStarted, HeldSpaceFillsSteadilyAndNothingEscapes) {
 }
 
 TEST(GettingStarted, APileSettlesInsideTheWallsAndSleeps) {
-    const RunResult r = RunProgram(GettingStartedInfo(), {"--headless", "--ticks", "1800", "--keys", "0-119:space"});
+    // 60 s: a 120-object pile is one island, and it sleeps only once every body in it has rested for half a
+    // second; it settled in under 30 s with aabbMultiplier 4 and in 30-40 s with 2, so the budget leaves room for
+    // chaos.
+    const RunResult r = RunProgram(GettingStartedInfo(), {"--headless", "--ticks", "3600", "--keys", "0-119:space"});
     ASSERT_EQ(r.code, 0);
     EXPECT_EQ(r.Field("state"), "settled");
     EXPECT_EQ(r.Field("settled"), "true");
