@@ -56,6 +56,12 @@ class GearJoint : public Joint {
     static bool IsValidDef(const GearJointDef* def);
     /// Called by a dying revolute or prismatic joint: every gear in its list forgets it.
     static void DetachAll(GearJoint* head, const Joint* dying);
+    /// One side of the gear: the coupled joint's anchors, reference angle and axis (prismatic) copied into the
+    /// given members, this gear linked into the joint's gear list, and the joint's coordinate now returned (the
+    /// angle or the translation of `body` relative to `ground`).
+    float AttachSide(Joint* joint, const Transform& xfBody, const Transform& xfGround, float angleBody,
+                     float angleGround, Vec2* localAnchorGround, Vec2* localAnchorBody, float* referenceAngle,
+                     Vec2* localAxis, GearJoint** nextGear);
     /// The next gear in joint's list after this one.
     GearJoint* NextGearOf(const Joint* joint) const { return joint == m_joint1 ? m_nextGear1 : m_nextGear2; }
 

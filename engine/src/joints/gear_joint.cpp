@@ -75,57 +75,36 @@ GearJoint::GearJoint(const GearJointDef* def)
     : Joint(def), m_joint1(def->joint1), m_joint2(def->joint2), m_typeA(def->joint1->GetType()),
       m_typeB(def->joint2->GetType()), m_bodyC(def->joint1->GetBodyA()), m_bodyD(def->joint2->GetBodyA()),
       m_ratio(def->ratio) {
-    float coordinateA = 0.0f;
-    float coordinateB = 0.0f;
-    const Transform& xfA = m_bodyA->GetTransform();
-    const Transform& xfB = m_bodyB->GetTransform();
-    const Transform& xfC = m_bodyC->GetTransform();
-    const Transform& xfD = m_bodyD->GetTransform();
-    const float aA = m_bodyA->GetAngle(), aB = m_bodyB->GetAngle();
-    const float aC = m_bodyC->GetAngle(), aD = m_bodyD->GetAngle();
-
-    if (m_typeA == e_revoluteJoint) {
-        auto* revolute = static_cast<RevoluteJoint*>(m_joint1);
-        m_localAnchorC = revolute->m_localAnchorA;
-        m_localAnchorA = revolute->m_localAnchorB;
-        m_referenceAngleA = revolute->m_referenceAngle;
-        coordinateA = aA - aC - m_referenceAngleA;
-        m_nextGear1 = revolute->m_gears;
-        revolute->m_gears = this;
-    } else {
-        auto* prismatic = static_cast<PrismaticJoint*>(m_joint1);
-        m_localAnchorC = prismatic->m_localAnchorA;
-        m_localAnchorA = prismatic->m_localAnchorB;
-        m_referenceAngleA = prismatic->m_referenceAngle;
-        m_localAxisC = prismatic->m_localXAxisA;
-        const Vec2 pC = m_localAnchorC;
-        const Vec2 pA = MulT(xfC.q, Mul(xfA.q, m_localAnchorA) + (xfA.p - xfC.p));
-        coordinateA = Dot(pA - pC, m_localAxisC);
-        m_nextGear1 = prismatic->m_gears;
-        prismatic->m_gears = this;
-    }
-
-    if (m_typeB == e_revoluteJoint) {
-        auto* revolute = static_cast<RevoluteJoint*>(m_joint2);
-        m_localAnchorD = revolute->m_localAnchorA;
-        m_localAnchorB = revolute->m_localAnchorB;
-        m_referenceAngleB = revolute->m_referenceAngle;
-        coordinateB = aB - aD - m_referenceAngleB;
-        m_nextGear2 = revolute->m_gears;
-        revolute->m_gears = this;
-    } else {
-        auto* prismatic = static_cast<PrismaticJoint*>(m_joint2);
-        m_localAnchorD = prismatic->m_localAnchorA;
-        m_localAnchorB = prismatic->m_localAnchorB;
-        m_referenceAngleB = prismatic->m_referenceAngle;
-        m_localAxisD = prismatic->m_localXAxisA;
-        const Vec2 pD = m_localAnchorD;
-        const Vec2 pB = MulT(xfD.q, Mul(xfB.q, m_localAnchorB) + (xfB.p - xfD.p));
-        coordinateB = Dot(pB - pD, m_localAxisD);
-        m_nextGear2 = prismatic->m_gears;
-        prismatic->m_gears = this;
-    }
+    const float coordinateA =
+        AttachSide(m_joint1, m_bodyA->GetTransform(), m_bodyC->GetTransform(), m_bodyA->GetAngle(), m_bodyC->GetAngle(),
+                   &m_localAnchorC, &m_localAnchorA, &m_referenceAngleA, &m_localAxisC, &m_nextGear1);
+    const float coordinateB =
+        AttachSide(m_joint2, m_bodyB->GetTransform(), m_bodyD->GetTransform(), m_bodyB->GetAngle(), m_bodyD->GetAngle(),
+                   &m_localAnchorD, &m_localAnchorB, &m_referenceAngleB, &m_localAxisD, &m_nextGear2);
     m_constant = coordinateA + m_ratio * coordinateB;
+}
+
+float GearJoint::AttachSide(Joint* joint, const Transform& xfBody, const Transform& xfGround, float angleBody,
+                            float angleGround, Vec2* localAnchorGround, Vec2* localAnchorBody, float* referenceAngle,
+                            Vec2* localAxis, GearJoint** nextGear) {
+    if (joint->GetType() == e_revoluteJoint) {
+        auto* revolute = static_cast<RevoluteJoint*>(joint);
+        *localAnchorGround = revolute->m_localAnchorA;
+        *localAnchorBody = revolute->m_localAnchorB;
+        *referenceAngle = revolute->m_referenceAngle;
+        *nextGear = revolute->m_gears;
+        revolute->m_gears = this;
+        return angleBody - angleGround - *referenceAngle;
+    }
+    auto* prismatic = static_cast<PrismaticJoint*>(joint);
+    *localAnchorGround = prismatic->m_localAnchorA;
+    *localAnchorBody = prismatic->m_localAnchorB;
+    *referenceAngle = prismatic->m_referenceAngle;
+    *localAxis = prismatic->m_localXAxisA;
+    *nextGear = prismatic->m_gears;
+    prismatic->m_gears = this;
+    const Vec2 pBody = MulT(xfGround.q, Mul(xfBody.q, *localAnchorBody) + (xfBody.p - xfGround.p));
+    return Dot(pBody - *localAnchorGround, *localAxis);
 }
 
 GearJoint::~GearJoint() {
