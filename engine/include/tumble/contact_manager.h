@@ -35,6 +35,10 @@ class ContactManager {
     int32_t m_contactCount = 0;
     /// Never null: the world's default filter unless the program set one.
     ContactFilter* m_contactFilter;
+    /// The world's own filter: while it is the one in use, its category/mask/group rule runs first, before the
+    /// pair lookup and the walk of the joint list, since it is the cheapest test and rejects most pairs of
+    /// scenes that filter (a joint grid's links, a ragdoll's limbs).
+    ContactFilter* m_defaultFilter = nullptr;
     /// May be null.
     ContactListener* m_contactListener = nullptr;
     /// The world's allocator, for contacts.

@@ -76,6 +76,7 @@ class RevoluteJoint : public Joint {
   private:
     friend struct JointMaker;
     friend class GearJoint;
+    friend struct RevolutePins;
     explicit RevoluteJoint(const RevoluteJointDef* def);
     ~RevoluteJoint() override;
     static bool IsValidDef(const RevoluteJointDef* def);

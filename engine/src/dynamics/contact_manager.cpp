@@ -110,6 +110,9 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     // Fixtures of one body never collide.
     if (bodyA == bodyB) return;
 
+    if (m_contactFilter == m_defaultFilter && !m_contactFilter->ContactFilter::ShouldCollide(fixtureA, fixtureB))
+        return;
+
     // Already a contact for this pair of children?
     const uint64_t pairKey = PairSet::Key(proxyA->proxyId, proxyB->proxyId);
     if (m_pairs.Contains(pairKey)) return;

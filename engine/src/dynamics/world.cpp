@@ -15,6 +15,7 @@ namespace tumble {
 World::World(const Vec2& gravity) : m_scratch(new WorldScratch), m_gravity(gravity) {
     m_contactManager.m_allocator = &m_blockAllocator;
     m_contactManager.m_contactFilter = &m_defaultFilter;
+    m_contactManager.m_defaultFilter = &m_defaultFilter;
     if (!gravity.IsValid()) {
         TUMBLE_ERROR("World::World", "gravity (%g, %g) must be finite; using zero", double(gravity.x),
                      double(gravity.y));

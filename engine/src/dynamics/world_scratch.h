@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../joints/revolute_pins.h"
 #include "contact_solver.h"
 #include "tumble/time_step.h"
 
@@ -47,6 +48,11 @@ struct WorldScratch {
     std::vector<ContactVelocityConstraint> velocityConstraints; // parallel to contacts
     std::vector<ContactPositionConstraint> positionConstraints; // parallel to contacts
     std::vector<Joint*> joints;
+    // The island being solved, its joints split: pins packed into rows, the rest through their virtual hooks.
+    std::vector<Joint*> pinJoints;
+    std::vector<RevolutePinRow> pinRows;
+    std::vector<RevolutePinPositionRow> pinPositionRows;
+    std::vector<Joint*> otherJoints;
     std::vector<IslandRange> islands;
     std::vector<Body*> stack;                // the depth-first search of the island builder
     std::vector<TOICandidate> toiCandidates; // the contacts that can have an event, in contact-list order

@@ -42,6 +42,10 @@ void WorldSolver::BuildIslands(World* world) {
     Reserve(&s.velocityConstraints, maxContacts);
     Reserve(&s.positionConstraints, maxContacts);
     Reserve(&s.joints, maxJoints);
+    Reserve(&s.pinJoints, maxJoints);
+    Reserve(&s.pinRows, maxJoints);
+    Reserve(&s.pinPositionRows, maxJoints);
+    Reserve(&s.otherJoints, maxJoints);
     Reserve(&s.islands, static_cast<std::size_t>(world->m_bodyCount));
     Reserve(&s.stack, maxBodies);
     s.bodies.clear();
@@ -195,14 +199,35 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
         joints[i]->InitVelocityConstraints(data);
         if (step.warmStarting) joints[i]->WarmStart(data);
     }
+    // Pins go into contiguous rows; the order among the pins and among the other joints is the island's.
+    s.pinJoints.clear();
+    s.pinRows.clear();
+    s.pinPositionRows.clear();
+    s.otherJoints.clear();
+    for (int32_t i = 0; i < jointCount; ++i) {
+        Joint* joint = joints[i];
+        if (!RevolutePins::IsPin(joint)) {
+            s.otherJoints.push_back(joint);
+            continue;
+        }
+        s.pinJoints.push_back(joint);
+        s.pinRows.emplace_back();
+        s.pinPositionRows.emplace_back();
+        RevolutePins::Pack(joint, states, &s.pinRows.back(), &s.pinPositionRows.back());
+    }
+    const int32_t pinCount = static_cast<int32_t>(s.pinRows.size());
+    const int32_t otherCount = static_cast<int32_t>(s.otherJoints.size());
+    Joint** others = s.otherJoints.data();
     profile->solveInit += timer.Lap();
 
     // The velocity phase: sequential impulses.
     for (int32_t it = 0; it < step.velocityIterations; ++it) {
-        for (int32_t i = 0; i < jointCount; ++i)
-            joints[i]->SolveVelocityConstraints(data);
+        RevolutePins::SolveVelocities(states, s.pinRows.data(), pinCount);
+        for (int32_t i = 0; i < otherCount; ++i)
+            others[i]->SolveVelocityConstraints(data);
         SolveContactVelocities(states, vcs, contactCount);
     }
+    RevolutePins::Store(s.pinRows.data(), s.pinJoints.data(), pinCount);
     StoreContactImpulses(vcs, contactCount, contacts);
     profile->solveVelocity += timer.Lap();
 
@@ -226,9 +251,9 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
     bool positionSolved = false;
     for (int32_t it = 0; it < step.positionIterations; ++it) {
         const bool contactsOkay = SolveContactPositions(states, pcs, contactCount);
-        bool jointsOkay = true;
-        for (int32_t i = 0; i < jointCount; ++i)
-            jointsOkay = joints[i]->SolvePositionConstraints(data) && jointsOkay;
+        bool jointsOkay = RevolutePins::SolvePositions(states, s.pinPositionRows.data(), pinCount);
+        for (int32_t i = 0; i < otherCount; ++i)
+            jointsOkay = others[i]->SolvePositionConstraints(data) && jointsOkay;
         if (contactsOkay && jointsOkay) {
             positionSolved = true;
             break;
