@@ -35,7 +35,7 @@ bench: build
 
 # The Google Benchmark micro-benchmarks (bench/micro/).
 bench-micro: build
-	@for b in $(BUILD_DIR)/bin/bench-*; do [ "$$b" = "$(BUILD_DIR)/bin/bench-compare" ] && continue; echo "== $$b"; $$b; done
+	@for b in $(BUILD_DIR)/bin/bench-*; do case "$$b" in */bench-compare|*/bench-plot) continue;; esac; echo "== $$b"; $$b; done
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

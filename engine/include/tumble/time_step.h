@@ -13,7 +13,7 @@ struct Profile {
     float step = 0.0f;          ///< the whole step (ms)
     float collide = 0.0f;       ///< narrow phase: contact updates (ms)
     float solve = 0.0f;         ///< islands, velocity and position phases (ms)
-    float solveInit = 0.0f;     ///< building constraints and warm starting (ms)
+    float solveInit = 0.0f;     ///< building constraints and warm starting (ms); this breakdown leaves out lone bodies
     float solveVelocity = 0.0f; ///< velocity iterations (ms)
     float solvePosition = 0.0f; ///< position iterations (ms)
     float broadphase = 0.0f;    ///< moving proxies and finding new pairs (ms)

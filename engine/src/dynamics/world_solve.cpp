@@ -1,6 +1,8 @@
 // The solver's outer loop (the book's Sections 6.5.4-6.5.5): islands of awake bodies connected by touching
 // contacts and joints, each solved on the step's contiguous arrays (velocity phase, integration, position phase),
 // then put to sleep when all its bodies have rested long enough.
+#include <optional>
+
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
@@ -169,7 +171,11 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
     const float h = step.dt;
     const Vec2 gravity = world->m_gravity;
 
-    Timer timer;
+    // A lone body (no contact, no joint) costs less than reading the clock, and open scenes have thousands: its
+    // time counts in Profile::solve but not in the init / velocity / position breakdown.
+    std::optional<Timer> timer;
+    if (contactCount > 0 || jointCount > 0) timer.emplace();
+    const auto lap = [&timer]() { return timer ? timer->Lap() : 0.0f; };
 
     // Integrate velocities: gravity, forces and damping (semi-implicit Euler, Section 6.5.4).
     for (int32_t i = 0; i < bodyCount; ++i) {
@@ -218,7 +224,7 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
     const int32_t pinCount = static_cast<int32_t>(s.pinRows.size());
     const int32_t otherCount = static_cast<int32_t>(s.otherJoints.size());
     Joint** others = s.otherJoints.data();
-    profile->solveInit += timer.Lap();
+    profile->solveInit += lap();
 
     // The velocity phase: sequential impulses.
     for (int32_t it = 0; it < step.velocityIterations; ++it) {
@@ -229,7 +235,7 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
     }
     RevolutePins::Store(s.pinRows.data(), s.pinJoints.data(), pinCount);
     StoreContactImpulses(vcs, contactCount, contacts);
-    profile->solveVelocity += timer.Lap();
+    profile->solveVelocity += lap();
 
     // Integrate positions, capping the motion per step for numerical safety.
     for (int32_t i = 0; i < bodyCount; ++i) {
@@ -259,7 +265,7 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
             break;
         }
     }
-    profile->solvePosition += timer.Lap();
+    profile->solvePosition += lap();
 
     // Back to the bodies.
     for (int32_t i = 0; i < bodyCount; ++i) {
