@@ -110,15 +110,16 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     // Fixtures of one body never collide.
     if (bodyA == bodyB) return;
 
-    if (m_contactFilter == m_defaultFilter && !m_contactFilter->ContactFilter::ShouldCollide(fixtureA, fixtureB))
-        return;
+    const bool defaultFilter = m_contactFilter == m_defaultFilter;
+    if (defaultFilter && !m_contactFilter->ContactFilter::ShouldCollide(fixtureA, fixtureB)) return;
 
     // Already a contact for this pair of children?
     const uint64_t pairKey = PairSet::Key(proxyA->proxyId, proxyB->proxyId);
     if (m_pairs.Contains(pairKey)) return;
 
     if (!bodyB->ShouldCollide(bodyA)) return;
-    if (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB)) return;
+    // A program's own filter runs last, as in Box2D: only for pairs the bodies allow.
+    if (!defaultFilter && m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB)) return;
 
     Contact* c = Contact::Create(fixtureA, indexA, fixtureB, indexB, m_allocator);
     if (c == nullptr) return;

@@ -219,7 +219,7 @@ void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRa
         s.pinJoints.push_back(joint);
         s.pinRows.emplace_back();
         s.pinPositionRows.emplace_back();
-        RevolutePins::Pack(joint, states, &s.pinRows.back(), &s.pinPositionRows.back());
+        RevolutePins::Pack(joint, &s.pinRows.back(), &s.pinPositionRows.back());
     }
     const int32_t pinCount = static_cast<int32_t>(s.pinRows.size());
     const int32_t otherCount = static_cast<int32_t>(s.otherJoints.size());

@@ -30,8 +30,9 @@ struct BodyPair {
     SolverBody* B;
     float mA, mB, iA, iB;
 
-    BodyPair(const SolverData& data, int32_t indexA, int32_t indexB)
-        : A(&data.bodies[indexA]), B(&data.bodies[indexB]), mA(A->invMass), mB(B->invMass), iA(A->invI), iB(B->invI) {}
+    BodyPair(SolverBody* bodies, int32_t indexA, int32_t indexB)
+        : A(&bodies[indexA]), B(&bodies[indexB]), mA(A->invMass), mB(B->invMass), iA(A->invI), iB(B->invI) {}
+    BodyPair(const SolverData& data, int32_t indexA, int32_t indexB) : BodyPair(data.bodies, indexA, indexB) {}
 
     /// Velocity of B's point rB relative to A's point rA (m/s).
     Vec2 RelativeVelocity(const Vec2& rA, const Vec2& rB) const {

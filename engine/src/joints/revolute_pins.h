@@ -13,32 +13,30 @@ namespace tumble {
 
 class Joint;
 
-/// The velocity phase of one pin. 64 bytes: one cache line.
+/// The velocity phase of one pin. 48 bytes; the inverse masses are read from the SolverBody states, on the same
+/// cache line as the velocities.
 struct RevolutePinRow {
     int32_t indexA = 0; // solver slots
     int32_t indexB = 0;
     Vec2 rA, rB;       // lever arms of the anchor this step (m)
     Mat22 massInverse; // inverse of the point block of K
     Vec2 impulse;      // accumulated (N s)
-    float mA = 0.0f, mB = 0.0f, iA = 0.0f, iB = 0.0f;
 };
-static_assert(sizeof(RevolutePinRow) == 64, "a pin's velocity row is one cache line");
+static_assert(sizeof(RevolutePinRow) == 48, "keep a pin's velocity row compact");
 
 /// The position phase of one pin: the anchors relative to the centres of mass, in body frames.
 struct RevolutePinPositionRow {
     int32_t indexA = 0;
     int32_t indexB = 0;
     Vec2 localArmA, localArmB; // (m)
-    float mA = 0.0f, mB = 0.0f, iA = 0.0f, iB = 0.0f;
 };
 
 struct RevolutePins {
     /// Whether a joint is a pin (a revolute joint with motor and limit off).
     static bool IsPin(const Joint* joint);
     /// Packs a pin after its InitVelocityConstraints and WarmStart ran.
-    static void Pack(const Joint* joint, const SolverBody* bodies, RevolutePinRow* row,
-                     RevolutePinPositionRow* position);
-    /// One sequential-impulse pass over the pins, in order (the same update as RevoluteJoint's).
+    static void Pack(const Joint* joint, RevolutePinRow* row, RevolutePinPositionRow* position);
+    /// One sequential-impulse pass over the pins, in order (RevoluteJoint's update, from the same joint parts).
     static void SolveVelocities(SolverBody* bodies, RevolutePinRow* rows, int32_t count);
     /// Hands the accumulated impulses back to the joints (reaction forces, next step's warm start).
     static void Store(const RevolutePinRow* rows, Joint* const* joints, int32_t count);
