@@ -215,10 +215,13 @@ class Body {
         SynchronizeTransform();
     }
     void DestroyContacts();
+    /// Recomputes m_minExtent and m_maxExtent from the fixtures (after any change of fixtures or mass).
+    void UpdateExtents();
 
     BodyType m_type;
     uint32_t m_flags = 0;
-    /// The body's slot in this step's solver arrays (SolverBody), valid while islands are solved.
+    /// The body's solver index in this step's awake set (BodyState array); -1 outside the step's solve and for
+    /// static bodies.
     int32_t m_islandIndex = -1;
 
     Transform m_xf;  // the body origin transform
@@ -244,6 +247,8 @@ class Body {
     float m_angularDamping;
     float m_gravityScale;
     float m_sleepTime = 0.0f;
+    float m_minExtent = 0.0f; // the smallest half-size of the fixtures (m), for continuous collision
+    float m_maxExtent = 0.0f; // the farthest fixture point from the centre of mass (m)
     void* m_userData;
 };
 

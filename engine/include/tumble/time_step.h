@@ -8,16 +8,24 @@
 
 namespace tumble {
 
-/// Wall-clock timings of the last World::Step, in milliseconds.
+/// Wall-clock timings of the last World::Step, in milliseconds. The solver's stages are those of the soft step
+/// (docs/dynamics.md); the per-substep ones are summed over the substeps.
 struct Profile {
-    float step = 0.0f;          ///< the whole step (ms)
-    float collide = 0.0f;       ///< narrow phase: contact updates (ms)
-    float solve = 0.0f;         ///< islands, velocity and position phases (ms)
-    float solveInit = 0.0f;     ///< building constraints and warm starting (ms); this breakdown leaves out lone bodies
-    float solveVelocity = 0.0f; ///< velocity iterations (ms)
-    float solvePosition = 0.0f; ///< position iterations (ms)
-    float broadphase = 0.0f;    ///< moving proxies and finding new pairs (ms)
-    float solveTOI = 0.0f;      ///< continuous collision (ms)
+    float step = 0.0f;                ///< the whole step (ms)
+    float collide = 0.0f;             ///< narrow phase: contact updates (ms)
+    float solve = 0.0f;               ///< everything after the narrow phase: the stages below (ms)
+    float islands = 0.0f;             ///< finding the awake set (ms)
+    float prepare = 0.0f;             ///< body states, contact and joint constraints, colours (ms)
+    float integrateVelocities = 0.0f; ///< gravity, forces and damping (ms)
+    float warmStart = 0.0f;           ///< applying the accumulated impulses (ms)
+    float solveConstraints = 0.0f;    ///< the solve with bias (ms)
+    float integratePositions = 0.0f;  ///< (ms)
+    float relax = 0.0f;               ///< the solve without bias (ms)
+    float restitution = 0.0f;         ///< (ms)
+    float storeImpulses = 0.0f;       ///< impulses back to the manifolds for warm starting (ms)
+    float finalize = 0.0f;            ///< transforms, PostSolve, sleep (ms)
+    float continuous = 0.0f;          ///< continuous collision (ms)
+    float broadphase = 0.0f;          ///< moving proxies and finding new pairs (ms)
 };
 
 /// One step's parameters.

@@ -61,9 +61,16 @@ class World {
         m_jointFactoryContext = context;
     }
 
-    /// Advances the world by timeStep seconds: collision, the solver (velocityIterations sequential-impulse
-    /// and positionIterations position iterations; the book uses 1/60 s, 8 and 3), then continuous collision.
+    /// Advances the world by timeStep seconds (the book's 1/60 s, 8 and 3): collision, the soft step, continuous
+    /// collision. The solver has no separate velocity and position phases any more (docs/dynamics.md): the
+    /// velocity iterations choose the substeps, max(1, (velocityIterations + 1) / 2) (8 gives 4), and
+    /// positionIterations is checked but drives nothing.
     void Step(float timeStep, int32_t velocityIterations, int32_t positionIterations);
+    /// Box2D v3's spelling: timeStep seconds in subStepCount substeps (4 is the usual value; at most
+    /// maxSubStepCount).
+    void Step(float timeStep, int32_t subStepCount);
+    /// The most substeps one Step takes.
+    static constexpr int32_t maxSubStepCount = 64;
     /// Zeroes the forces on all bodies (Step does it itself unless SetAutoClearForces(false)).
     void ClearForces();
 
@@ -86,7 +93,8 @@ class World {
     bool GetWarmStarting() const { return m_warmStarting; }
     void SetContinuousPhysics(bool flag) { m_continuousPhysics = flag; }
     bool GetContinuousPhysics() const { return m_continuousPhysics; }
-    /// Debugging aid: one time-of-impact event per step.
+    /// Box2D 2.x's debugging aid (one time-of-impact event per step). Kept for source compatibility: continuous
+    /// collision no longer sub-steps, so it changes nothing.
     void SetSubStepping(bool flag) { m_subStepping = flag; }
     bool GetSubStepping() const { return m_subStepping; }
 
@@ -97,6 +105,21 @@ class World {
     int32_t GetTreeHeight() const;
     int32_t GetTreeBalance() const;
     float GetTreeQuality() const;
+
+    /// The contacts' softness: stiffness (Hz, capped at a quarter of the substep rate; default 30), damping ratio
+    /// (default 10) and the fastest speed at which overlap is pushed out (m/s, default 3). Non-finite or
+    /// non-positive values are rejected.
+    void SetContactTuning(float hertz, float dampingRatio, float pushSpeed);
+    /// The softness of rigid joint rows: stiffness (Hz, default 60) and damping ratio (default 2). Joints with a
+    /// spring (frequencyHz > 0) use their own.
+    void SetJointTuning(float hertz, float dampingRatio);
+    /// Approach speed below which collisions do not bounce (m/s, default 1). Must be finite and >= 0.
+    void SetRestitutionThreshold(float speed);
+    float GetRestitutionThreshold() const { return m_restitutionThreshold; }
+    /// Diagnostics: solve contacts with the portable lane code instead of the SSE2 / AVX2 intrinsics. The same
+    /// arithmetic: at width 4 it gives the same bits, only slower. For tests and comparisons.
+    void SetPortableLanes(bool flag) { m_portableLanes = flag; }
+    bool GetPortableLanes() const { return m_portableLanes; }
 
     /// Gravity (m/s^2). A non-finite value is rejected.
     void SetGravity(const Vec2& gravity);
@@ -130,8 +153,8 @@ class World {
     friend class FixedStepDriver;
     friend struct WorldSolver;
 
-    void Solve(const TimeStep& step);
-    void SolveTOI(const TimeStep& step);
+    /// The step after the narrow phase: the soft step, sleep, continuous collision, the broad-phase update.
+    void Solve(float timeStep, int32_t subStepCount);
     /// Reports the misuse of `call` during Step; true when the call must be refused.
     bool RefuseWhenLocked(const char* call) const;
 
@@ -160,7 +183,14 @@ class World {
     bool m_warmStarting = true;
     bool m_continuousPhysics = true;
     bool m_subStepping = false;
-    bool m_stepComplete = true;
+    bool m_portableLanes = false;
+
+    float m_contactHertz = 30.0f;
+    float m_contactDampingRatio = 10.0f;
+    float m_contactPushSpeed = 3.0f;
+    float m_jointHertz = 60.0f;
+    float m_jointDampingRatio = 2.0f;
+    float m_restitutionThreshold = velocityThreshold;
 
     Profile m_profile;
 };

@@ -5,6 +5,8 @@
 
 #include "tumble/block_allocator.h"
 #include "tumble/chain_shape.h"
+#include "tumble/circle_shape.h"
+#include "tumble/edge_shape.h"
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
@@ -96,7 +98,10 @@ Fixture* Body::CreateFixture(const FixtureDef* def) {
     m_fixtureList = fixture;
     ++m_fixtureCount;
 
-    if (fixture->m_density > 0.0f) ResetMassData();
+    if (fixture->m_density > 0.0f)
+        ResetMassData();
+    else
+        UpdateExtents();
 
     // Look for contacts of the new fixture at the start of the next step.
     m_world->m_newContacts = true;
@@ -158,6 +163,7 @@ void Body::ResetMassData() {
         m_sweep.c0 = m_xf.p;
         m_sweep.c = m_xf.p;
         m_sweep.a0 = m_sweep.a;
+        UpdateExtents();
         return;
     }
 
@@ -197,6 +203,54 @@ void Body::ResetMassData() {
     m_sweep.c = Mul(m_xf, m_sweep.localCenter);
     m_sweep.c0 = m_sweep.c;
     m_linearVelocity += Cross(m_angularVelocity, m_sweep.c - oldCenter);
+    UpdateExtents();
+}
+
+void Body::UpdateExtents() {
+    // Continuous collision sweeps a body that moves more than half its smallest size in a step; edges and chains
+    // have no inside, so a body with one is always swept when it moves.
+    float minExtent = 3.4e38f;
+    float maxExtent = 0.0f;
+    const Vec2 center = m_sweep.localCenter;
+    const auto reach = [&maxExtent, &center](const Vec2& p, float radius) {
+        maxExtent = Max(maxExtent, (p - center).Length() + radius);
+    };
+    for (const Fixture* f = m_fixtureList; f != nullptr; f = f->m_next) {
+        const Shape* shape = f->m_shape;
+        switch (shape->GetType()) {
+            case Shape::e_circle: {
+                const CircleShape* circle = static_cast<const CircleShape*>(shape);
+                minExtent = Min(minExtent, circle->m_radius);
+                reach(circle->m_p, circle->m_radius);
+                break;
+            }
+            case Shape::e_polygon: {
+                const PolygonShape* polygon = static_cast<const PolygonShape*>(shape);
+                for (int32_t i = 0; i < polygon->m_count; ++i) {
+                    const float inner = Dot(polygon->m_normals[i], polygon->m_vertices[i] - polygon->m_centroid);
+                    minExtent = Min(minExtent, inner + polygon->m_radius);
+                    reach(polygon->m_vertices[i], polygon->m_radius);
+                }
+                break;
+            }
+            case Shape::e_edge: {
+                const EdgeShape* edge = static_cast<const EdgeShape*>(shape);
+                minExtent = 0.0f;
+                reach(edge->m_vertex1, edge->m_radius);
+                reach(edge->m_vertex2, edge->m_radius);
+                break;
+            }
+            default: {
+                const ChainShape* chain = static_cast<const ChainShape*>(shape);
+                minExtent = 0.0f;
+                for (int32_t i = 0; i < chain->m_count; ++i)
+                    reach(chain->m_vertices[i], chain->m_radius);
+                break;
+            }
+        }
+    }
+    m_minExtent = m_fixtureList != nullptr ? minExtent : 0.0f;
+    m_maxExtent = maxExtent;
 }
 
 void Body::GetMassData(MassData* data) const {
@@ -234,6 +288,7 @@ void Body::SetMassData(const MassData* data) {
     m_sweep.c = Mul(m_xf, m_sweep.localCenter);
     m_sweep.c0 = m_sweep.c;
     m_linearVelocity += Cross(m_angularVelocity, m_sweep.c - oldCenter);
+    UpdateExtents();
 }
 
 void Body::SetTransform(const Vec2& position, float angle) {

@@ -9,6 +9,7 @@
 #include "tumble/gear_joint.h"
 #include "tumble/timer.h"
 #include "world_scratch.h"
+#include "world_solver.h"
 
 namespace tumble {
 
@@ -281,16 +282,25 @@ void World::SetGravity(const Vec2& gravity) {
 }
 
 void World::Step(float timeStep, int32_t velocityIterations, int32_t positionIterations) {
+    if (velocityIterations < 0 || positionIterations < 0) {
+        TUMBLE_ERROR("World::Step", "iteration counts %d and %d must be >= 0; using 0", velocityIterations,
+                     positionIterations);
+        velocityIterations = Max(velocityIterations, int32_t(0));
+    }
+    // Box2D v3's mapping: two velocity iterations per substep (the book's 8 gives v3's default 4).
+    const int32_t subSteps = Max(int32_t(1), Min((velocityIterations + 1) / 2, maxSubStepCount));
+    Step(timeStep, subSteps);
+}
+
+void World::Step(float timeStep, int32_t subStepCount) {
     if (RefuseWhenLocked("World::Step")) return;
     if (!IsValid(timeStep) || timeStep < 0.0f) {
         TUMBLE_ERROR("World::Step", "time step %g must be finite and >= 0; nothing done", double(timeStep));
         return;
     }
-    if (velocityIterations < 0 || positionIterations < 0) {
-        TUMBLE_ERROR("World::Step", "iteration counts %d and %d must be >= 0; using 0", velocityIterations,
-                     positionIterations);
-        velocityIterations = Max(velocityIterations, int32_t(0));
-        positionIterations = Max(positionIterations, int32_t(0));
+    if (subStepCount < 1 || subStepCount > maxSubStepCount) {
+        TUMBLE_ERROR("World::Step", "substep count %d must be in [1, %d]; clamped", subStepCount, maxSubStepCount);
+        subStepCount = Clamp(subStepCount, int32_t(1), maxSubStepCount);
     }
 
     // One stopwatch read per phase: the laps add up to the step's time.
@@ -308,37 +318,55 @@ void World::Step(float timeStep, int32_t velocityIterations, int32_t positionIte
 
     m_locked = true;
 
-    TimeStep step;
-    step.dt = timeStep;
-    step.velocityIterations = velocityIterations;
-    step.positionIterations = positionIterations;
-    step.inv_dt = timeStep > 0.0f ? 1.0f / timeStep : 0.0f;
-    step.dtRatio = m_inv_dt0 * timeStep;
-    step.warmStarting = m_warmStarting;
-
     // The narrow phase: update the contacts.
     m_contactManager.Collide();
     m_profile.collide = lap.Lap();
     stepTime += m_profile.collide;
 
-    // The solver: islands, velocities, positions, sleep.
-    if (m_stepComplete && step.dt > 0.0f) {
-        Solve(step);
+    if (timeStep > 0.0f) {
+        Solve(timeStep, subStepCount);
         m_profile.solve = lap.Lap();
         stepTime += m_profile.solve;
+        m_inv_dt0 = 1.0f / timeStep;
     }
 
-    // Continuous collision.
-    if (m_continuousPhysics && step.dt > 0.0f) {
-        SolveTOI(step);
-        m_profile.solveTOI = lap.Lap();
-        stepTime += m_profile.solveTOI;
-    }
-
-    if (step.dt > 0.0f) m_inv_dt0 = step.inv_dt;
     if (m_clearForces) ClearForces();
     m_locked = false;
     m_profile.step = stepTime + lap.Lap();
+}
+
+void World::Solve(float timeStep, int32_t subStepCount) {
+    WorldSolver::Step(this, timeStep, subStepCount, &m_profile);
+}
+
+void World::SetContactTuning(float hertz, float dampingRatio, float pushSpeed) {
+    if (!IsValid(hertz) || hertz <= 0.0f || !IsValid(dampingRatio) || dampingRatio <= 0.0f || !IsValid(pushSpeed) ||
+        pushSpeed <= 0.0f) {
+        TUMBLE_ERROR("World::SetContactTuning", "hertz %g, damping ratio %g and push speed %g must be finite and > 0; "
+                     "unchanged", double(hertz), double(dampingRatio), double(pushSpeed));
+        return;
+    }
+    m_contactHertz = hertz;
+    m_contactDampingRatio = dampingRatio;
+    m_contactPushSpeed = pushSpeed;
+}
+
+void World::SetJointTuning(float hertz, float dampingRatio) {
+    if (!IsValid(hertz) || hertz <= 0.0f || !IsValid(dampingRatio) || dampingRatio <= 0.0f) {
+        TUMBLE_ERROR("World::SetJointTuning", "hertz %g and damping ratio %g must be finite and > 0; unchanged",
+                     double(hertz), double(dampingRatio));
+        return;
+    }
+    m_jointHertz = hertz;
+    m_jointDampingRatio = dampingRatio;
+}
+
+void World::SetRestitutionThreshold(float speed) {
+    if (!IsValid(speed) || speed < 0.0f) {
+        TUMBLE_ERROR("World::SetRestitutionThreshold", "speed %g must be finite and >= 0; unchanged", double(speed));
+        return;
+    }
+    m_restitutionThreshold = speed;
 }
 
 void World::ClearForces() {

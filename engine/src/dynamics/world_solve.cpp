@@ -1,11 +1,15 @@
-// The solver's outer loop (the book's Sections 6.5.4-6.5.5): islands of awake bodies connected by touching
-// contacts and joints, each solved on the step's contiguous arrays (velocity phase, integration, position phase),
-// then put to sleep when all its bodies have rested long enough.
-#include <optional>
+// The soft step (spec/solver.md "The step"; the book's Sections 6.5.4-6.5.5 are what it replaces, see
+// docs/dynamics.md): islands of awake bodies give the awake set; its bodies' states go into contiguous arrays,
+// contacts and joints are prepared once, and each of the step's substeps integrates velocities, warm starts,
+// solves with bias, integrates positions and relaxes. Restitution and the impulses for warm starting follow,
+// then the bodies are finalised, islands that rest fall asleep, fast bodies get continuous collision and the
+// broad-phase learns where everything went.
+#include <cmath>
 
+#include "../joints/joint_solver.h"
 #include "tumble/contact.h"
-#include "tumble/error.h"
 #include "tumble/fixture.h"
+#include "tumble/joint.h"
 #include "tumble/timer.h"
 #include "tumble/world.h"
 #include "world_solver.h"
@@ -19,50 +23,86 @@ void Reserve(std::vector<T>* v, std::size_t n) {
     if (v->capacity() < n) v->reserve(Max(n, 2 * v->capacity()));
 }
 
-SolverBody MakeSolverBody(const Body* b, const Vec2& v, float w) {
-    SolverBody s;
-    s.v = v;
-    s.w = w;
-    s.c = b->GetWorldCenter();
-    s.a = b->GetAngle();
-    return s;
+/// A rotation advanced by angle h w: q + h w q_perp, normalised (exact enough for the small angles of a substep,
+/// and no trigonometry).
+inline Rot IntegrateRotation(const Rot& q, float deltaAngle) {
+    const float s = q.s + deltaAngle * q.c;
+    const float c = q.c - deltaAngle * q.s;
+    const float length = std::sqrt(s * s + c * c);
+    const float inv = length > 0.0f ? 1.0f / length : 0.0f;
+    Rot r;
+    r.s = s * inv;
+    r.c = c * inv;
+    return r;
 }
+
+/// The fastest rotation per substep (rad): a quarter turn keeps IntegrateRotation's error small.
+constexpr float maxRotationPerSubstep = 0.25f * pi;
 
 } // namespace
 
+SolverBodyRef GetSolverBodyRef(const Body* body) {
+    return WorldSolver::SolverBodyRefOf(body);
+}
+
+SolverBodyRef WorldSolver::SolverBodyRefOf(const Body* body) {
+    SolverBodyRef ref;
+    ref.index = body->m_islandIndex;
+    ref.center = body->m_sweep.c;
+    ref.localCenter = body->m_sweep.localCenter;
+    ref.q = body->m_xf.q;
+    ref.angle = body->m_sweep.a;
+    if (body->m_type == dynamicBody) {
+        ref.invMass = body->m_invMass;
+        ref.invI = body->m_invI;
+    }
+    return ref;
+}
+
+WorldSolver::ContactBodies WorldSolver::BodiesOf(const Contact* contact) {
+    const Fixture* fA = contact->m_fixtureA;
+    const Fixture* fB = contact->m_fixtureB;
+    const Body* bA = fA->m_body;
+    const Body* bB = fB->m_body;
+    ContactBodies cb;
+    cb.xfA = bA->m_xf;
+    cb.xfB = bB->m_xf;
+    cb.radiusA = fA->m_shape->m_radius;
+    cb.radiusB = fB->m_shape->m_radius;
+    cb.centerA = bA->m_sweep.c;
+    cb.centerB = bB->m_sweep.c;
+    cb.invMassA = bA->m_type == dynamicBody ? bA->m_invMass : 0.0f;
+    cb.invIA = bA->m_type == dynamicBody ? bA->m_invI : 0.0f;
+    cb.invMassB = bB->m_type == dynamicBody ? bB->m_invMass : 0.0f;
+    cb.invIB = bB->m_type == dynamicBody ? bB->m_invI : 0.0f;
+    return cb;
+}
+
 void WorldSolver::BuildIslands(World* world) {
     WorldScratch& s = *world->m_scratch;
-    // Reserve for the worst case of this world's counts (a static body is repeated at most once per contact or
-    // joint), growing geometrically: the buffers stop allocating once the world's counts stop growing, not
-    // only once the number of touching contacts has peaked.
+    // Reserve for this world's counts, growing geometrically: the buffers stop allocating once the counts stop
+    // growing.
     const std::size_t maxContacts = static_cast<std::size_t>(world->m_contactManager.m_contactCount);
     const std::size_t maxJoints = static_cast<std::size_t>(world->m_jointCount);
-    const std::size_t maxBodies = static_cast<std::size_t>(world->m_bodyCount) + maxContacts + maxJoints;
+    const std::size_t maxBodies = static_cast<std::size_t>(world->m_bodyCount);
     Reserve(&s.bodies, maxBodies);
     Reserve(&s.states, maxBodies);
+    Reserve(&s.sims, maxBodies);
     Reserve(&s.contacts, maxContacts);
-    Reserve(&s.velocityConstraints, maxContacts);
-    Reserve(&s.positionConstraints, maxContacts);
+    Reserve(&s.constraints, maxContacts);
     Reserve(&s.joints, maxJoints);
-    Reserve(&s.pinJoints, maxJoints);
-    Reserve(&s.pinRows, maxJoints);
-    Reserve(&s.pinPositionRows, maxJoints);
-    Reserve(&s.otherJoints, maxJoints);
-    Reserve(&s.islands, static_cast<std::size_t>(world->m_bodyCount));
+    Reserve(&s.islands, maxBodies);
     Reserve(&s.stack, maxBodies);
+    Reserve(&s.fastBodies, maxBodies);
+    Reserve(&s.bulletBodies, maxBodies);
     s.bodies.clear();
-    s.states.clear();
     s.contacts.clear();
     s.joints.clear();
     s.islands.clear();
     s.stack.clear();
-    s.velocityConstraints.clear();
 
-    // No body, contact or joint carries an island flag here: World::Solve clears the flags of the previous
-    // build from its arrays, and the time-of-impact pass leaves none set. That saves three walks over the whole
-    // world (sleeping bodies included) every step.
-
-    // Depth-first search from every awake, enabled, non-static body not yet in an island.
+    // Depth-first search from every awake, enabled, non-static body not yet in an island. Static bodies have no
+    // state and do not connect islands: a pile on the ground is not one island with every other pile.
     for (Body* seed = world->m_bodyList; seed != nullptr; seed = seed->m_next) {
         if ((seed->m_flags & Body::e_islandFlag) != 0) continue;
         if (!seed->IsAwake() || !seed->IsEnabled()) continue;
@@ -70,9 +110,6 @@ void WorldSolver::BuildIslands(World* world) {
 
         IslandRange island;
         island.bodyBegin = static_cast<int32_t>(s.bodies.size());
-        island.contactBegin = static_cast<int32_t>(s.contacts.size());
-        island.jointBegin = static_cast<int32_t>(s.joints.size());
-
         s.stack.push_back(seed);
         seed->m_flags |= Body::e_islandFlag;
         while (!s.stack.empty()) {
@@ -83,9 +120,6 @@ void WorldSolver::BuildIslands(World* world) {
             // Joining an awake island wakes a body (without restarting its sleep timer).
             b->m_flags |= Body::e_awakeFlag;
 
-            // Static bodies do not connect islands: a pile on the ground is not one island with every other pile.
-            if (b->GetType() == staticBody) continue;
-
             for (ContactEdge* ce = b->m_contactList; ce != nullptr; ce = ce->next) {
                 Contact* contact = ce->contact;
                 if ((contact->m_flags & Contact::e_islandFlag) != 0) continue;
@@ -94,7 +128,7 @@ void WorldSolver::BuildIslands(World* world) {
                 s.contacts.push_back(contact);
                 contact->m_flags |= Contact::e_islandFlag;
                 Body* other = ce->other;
-                if ((other->m_flags & Body::e_islandFlag) != 0) continue;
+                if ((other->m_flags & Body::e_islandFlag) != 0 || other->GetType() == staticBody) continue;
                 s.stack.push_back(other);
                 other->m_flags |= Body::e_islandFlag;
             }
@@ -106,225 +140,370 @@ void WorldSolver::BuildIslands(World* world) {
                 if (!other->IsEnabled()) continue;
                 s.joints.push_back(joint);
                 joint->m_islandFlag = true;
-                if ((other->m_flags & Body::e_islandFlag) != 0) continue;
+                if ((other->m_flags & Body::e_islandFlag) != 0 || other->GetType() == staticBody) continue;
                 s.stack.push_back(other);
                 other->m_flags |= Body::e_islandFlag;
             }
         }
-
         island.bodyCount = static_cast<int32_t>(s.bodies.size()) - island.bodyBegin;
-        island.contactCount = static_cast<int32_t>(s.contacts.size()) - island.contactBegin;
-        island.jointCount = static_cast<int32_t>(s.joints.size()) - island.jointBegin;
-
-        // Record the solver slots now: a static body gets a new slot in each island it belongs to.
-        s.velocityConstraints.resize(s.contacts.size());
-        for (int32_t i = island.contactBegin; i < island.contactBegin + island.contactCount; ++i) {
-            const Contact* c = s.contacts[static_cast<std::size_t>(i)];
-            ContactVelocityConstraint& vc = s.velocityConstraints[static_cast<std::size_t>(i)];
-            vc.indexA = c->m_fixtureA->m_body->m_islandIndex;
-            vc.indexB = c->m_fixtureB->m_body->m_islandIndex;
-        }
-        for (int32_t i = island.jointBegin; i < island.jointBegin + island.jointCount; ++i) {
-            Joint* j = s.joints[static_cast<std::size_t>(i)];
-            j->m_indexA = j->m_bodyA->m_islandIndex;
-            j->m_indexB = j->m_bodyB->m_islandIndex;
-        }
-
-        // Static bodies may join other islands too.
-        for (int32_t i = island.bodyBegin; i < island.bodyBegin + island.bodyCount; ++i) {
-            Body* b = s.bodies[static_cast<std::size_t>(i)];
-            if (b->GetType() == staticBody) b->m_flags &= ~Body::e_islandFlag;
-        }
         s.islands.push_back(island);
     }
-
-    s.states.resize(s.bodies.size());
-    s.positionConstraints.resize(s.contacts.size());
 }
 
-void WorldSolver::Report(ContactListener* listener, Contact* const* contacts, const ContactVelocityConstraint* vcs,
-                         int32_t count) {
-    if (listener == nullptr) return;
-    for (int32_t i = 0; i < count; ++i) {
-        const ContactVelocityConstraint& vc = vcs[i];
-        ContactImpulse impulse;
-        impulse.count = vc.pointCount;
-        for (int32_t j = 0; j < vc.pointCount; ++j) {
-            impulse.normalImpulses[j] = vc.points[j].normalImpulse;
-            impulse.tangentImpulses[j] = vc.points[j].tangentImpulse;
-        }
-        listener->PostSolve(contacts[vc.contactIndex], &impulse);
-    }
-}
-
-void WorldSolver::SolveIsland(World* world, const TimeStep& step, const IslandRange& island, Profile* profile) {
+void WorldSolver::PrepareBodies(World* world, StepContext* context) {
     WorldScratch& s = *world->m_scratch;
-    Body** bodies = s.bodies.data() + island.bodyBegin;
-    SolverBody* states = s.states.data(); // indexed by global slot
-    Contact** contacts = s.contacts.data() + island.contactBegin;
-    ContactVelocityConstraint* vcs = s.velocityConstraints.data() + island.contactBegin;
-    ContactPositionConstraint* pcs = s.positionConstraints.data() + island.contactBegin;
-    Joint** joints = s.joints.data() + island.jointBegin;
-    const int32_t bodyCount = island.bodyCount;
-    const int32_t contactCount = island.contactCount;
-    const int32_t jointCount = island.jointCount;
-    const float h = step.dt;
+    const int32_t count = static_cast<int32_t>(s.bodies.size());
+    s.states.resize(s.bodies.size());
+    s.sims.resize(s.bodies.size());
+    const float h = context->h;
     const Vec2 gravity = world->m_gravity;
-
-    // A lone body (no contact, no joint) costs less than reading the clock, and open scenes have thousands: its
-    // time counts in Profile::solve but not in the init / velocity / position breakdown.
-    std::optional<Timer> timer;
-    if (contactCount > 0 || jointCount > 0) timer.emplace();
-    const auto lap = [&timer]() { return timer ? timer->Lap() : 0.0f; };
-
-    // Integrate velocities: gravity, forces and damping (semi-implicit Euler, Section 6.5.4).
-    for (int32_t i = 0; i < bodyCount; ++i) {
-        Body* b = bodies[i];
-        Vec2 v = b->m_linearVelocity;
-        float w = b->m_angularVelocity;
+    for (int32_t i = 0; i < count; ++i) {
+        Body* b = s.bodies[static_cast<std::size_t>(i)];
+        BodySim& sim = s.sims[static_cast<std::size_t>(i)];
+        BodyState& state = s.states[static_cast<std::size_t>(i)];
         b->m_sweep.c0 = b->m_sweep.c;
         b->m_sweep.a0 = b->m_sweep.a;
+        b->m_sweep.alpha0 = 0.0f;
+        sim.xf0 = b->m_xf;
+        sim.center0 = b->m_sweep.c;
+        sim.localCenter = b->m_sweep.localCenter;
+        sim.angle0 = b->m_sweep.a;
+        sim.angleSum = 0.0f;
+        sim.minExtent = b->m_minExtent;
+        sim.maxExtent = b->m_maxExtent;
+        sim.body = b;
+        state.v = b->m_linearVelocity;
+        state.w = b->m_angularVelocity;
+        state.dp.SetZero();
+        state.dq.SetIdentity();
         if (b->m_type == dynamicBody) {
-            v += h * b->m_invMass * (b->m_gravityScale * b->m_mass * gravity + b->m_force);
-            w += h * b->m_invI * b->m_torque;
-            // Damping as the Pade approximation 1 / (1 + h c) of exp(-h c): stable for any step.
-            v *= 1.0f / (1.0f + h * b->m_linearDamping);
-            w *= 1.0f / (1.0f + h * b->m_angularDamping);
+            sim.invMass = b->m_invMass;
+            sim.invI = b->m_invI;
+            state.flags = e_stateDynamic | (b->IsBullet() ? e_stateBullet : 0u);
+            // The per-substep velocity change from gravity and the forces, and the damping factor 1 / (1 + h c)
+            // (the Pade approximation of exp(-h c): stable for any step) are the same for every substep.
+            sim.deltaV = h * (b->m_invMass * b->m_force + b->m_gravityScale * gravity);
+            sim.deltaW = h * b->m_invI * b->m_torque;
+            sim.linearDampingFactor = 1.0f / (1.0f + h * b->m_linearDamping);
+            sim.angularDampingFactor = 1.0f / (1.0f + h * b->m_angularDamping);
+        } else {
+            sim.invMass = 0.0f;
+            sim.invI = 0.0f;
+            state.flags = e_stateKinematic;
+            sim.deltaV.SetZero();
+            sim.deltaW = 0.0f;
+            sim.linearDampingFactor = 1.0f;
+            sim.angularDampingFactor = 1.0f;
         }
-        SolverBody& state = states[island.bodyBegin + i];
-        state = MakeSolverBody(b, v, w);
-        state.invMass = b->m_invMass;
-        state.invI = b->m_invI;
+    }
+    context->states = s.states.data();
+    context->sims = s.sims.data();
+    context->bodyCount = count;
+}
+
+void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
+    WorldScratch& s = *world->m_scratch;
+    for (Joint* joint : s.joints)
+        PrepareJoint(joint, context);
+
+    const int32_t contactCount = static_cast<int32_t>(s.contacts.size());
+    s.constraints.resize(s.contacts.size());
+    s.graph.Reset(context->bodyCount);
+    for (int32_t i = 0; i < contactCount; ++i) {
+        const Contact* c = s.contacts[static_cast<std::size_t>(i)];
+        const int32_t indexA = c->m_fixtureA->m_body->m_islandIndex;
+        const int32_t indexB = c->m_fixtureB->m_body->m_islandIndex;
+        PrepareContactConstraint(c, *context, indexA, indexB, &s.constraints[static_cast<std::size_t>(i)]);
+        const bool dynamicA = indexA >= 0 && (context->states[indexA].flags & e_stateDynamic) != 0;
+        const bool dynamicB = indexB >= 0 && (context->states[indexB].flags & e_stateDynamic) != 0;
+        s.graph.Add(i, indexA, dynamicA, indexB, dynamicB);
     }
 
-    const SolverData data{step, states};
-
-    InitializeContactConstraints(step, contacts, contactCount, states, vcs, pcs);
-    if (step.warmStarting) WarmStartContacts(states, vcs, contactCount);
-    for (int32_t i = 0; i < jointCount; ++i) {
-        joints[i]->InitVelocityConstraints(data);
-        if (step.warmStarting) joints[i]->WarmStart(data);
-    }
-    // Pins go into contiguous rows; the order among the pins and among the other joints is the island's.
-    s.pinJoints.clear();
-    s.pinRows.clear();
-    s.pinPositionRows.clear();
-    s.otherJoints.clear();
-    for (int32_t i = 0; i < jointCount; ++i) {
-        Joint* joint = joints[i];
-        if (!RevolutePins::IsPin(joint)) {
-            s.otherJoints.push_back(joint);
-            continue;
+    // Pack each colour into lanes.
+    const auto pack = [&s](auto* wide) {
+        using Wide = typename std::remove_reference_t<decltype(*wide)>::value_type;
+        using Solver = WideContactSolver<decltype(Wide::invMassA)>;
+        int32_t total = 0;
+        for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
+            total += Solver::WideCount(static_cast<int32_t>(s.graph.Colour(c).size()));
+        Reserve(wide, static_cast<std::size_t>(total));
+        wide->resize(static_cast<std::size_t>(total));
+        int32_t begin = 0;
+        for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
+            const std::vector<int32_t>& order = s.graph.Colour(c);
+            const int32_t count = static_cast<int32_t>(order.size());
+            s.colours[c].begin = begin;
+            s.colours[c].count = Solver::WideCount(count);
+            Solver::Pack(s.constraints.data(), order.data(), count, wide->data() + begin);
+            begin += s.colours[c].count;
         }
-        s.pinJoints.push_back(joint);
-        s.pinRows.emplace_back();
-        s.pinPositionRows.emplace_back();
-        RevolutePins::Pack(joint, &s.pinRows.back(), &s.pinPositionRows.back());
-    }
-    const int32_t pinCount = static_cast<int32_t>(s.pinRows.size());
-    const int32_t otherCount = static_cast<int32_t>(s.otherJoints.size());
-    Joint** others = s.otherJoints.data();
-    profile->solveInit += lap();
+    };
+    if (world->m_portableLanes)
+        pack(&s.widePortable);
+    else
+        pack(&s.wide);
+}
 
-    // The velocity phase: sequential impulses.
-    for (int32_t it = 0; it < step.velocityIterations; ++it) {
-        RevolutePins::SolveVelocities(states, s.pinRows.data(), pinCount);
-        for (int32_t i = 0; i < otherCount; ++i)
-            others[i]->SolveVelocityConstraints(data);
-        SolveContactVelocities(states, vcs, contactCount);
-    }
-    RevolutePins::Store(s.pinRows.data(), s.pinJoints.data(), pinCount);
-    StoreContactImpulses(vcs, contactCount, contacts);
-    profile->solveVelocity += lap();
-
-    // Integrate positions, capping the motion per step for numerical safety.
-    for (int32_t i = 0; i < bodyCount; ++i) {
-        SolverBody& state = states[island.bodyBegin + i];
-        Vec2 v = state.v;
-        float w = state.w;
-        const Vec2 translation = h * v;
-        if (Dot(translation, translation) > maxTranslationSquared) v *= maxTranslation / translation.Length();
-        const float rotation = h * w;
-        if (rotation * rotation > maxRotationSquared) w *= maxRotation / Abs(rotation);
-        state.c += h * v;
-        state.a += h * w;
+void WorldSolver::IntegrateVelocities(StepContext* context) {
+    const float maxSpeed = context->maxLinearSpeed;
+    const float maxSpeedSquared = maxSpeed * maxSpeed;
+    const float maxW = maxRotationPerSubstep * context->inv_h;
+    for (int32_t i = 0; i < context->bodyCount; ++i) {
+        BodyState& state = context->states[i];
+        if ((state.flags & e_stateDynamic) == 0) continue; // kinematic bodies keep their velocity
+        const BodySim& sim = context->sims[i];
+        Vec2 v = sim.linearDampingFactor * (state.v + sim.deltaV);
+        float w = sim.angularDampingFactor * (state.w + sim.deltaW);
+        // Caps for numerical safety (the book's maxTranslation per step, a quarter turn per substep).
+        if (Dot(v, v) > maxSpeedSquared) v *= maxSpeed / v.Length();
+        if (w * w > maxW * maxW) w = w > 0.0f ? maxW : -maxW;
         state.v = v;
         state.w = w;
     }
+}
 
-    // The position phase (its time includes the integration above): non-linear Gauss-Seidel, stopping as soon
-    // as the overlap is within tolerance.
-    bool positionSolved = false;
-    for (int32_t it = 0; it < step.positionIterations; ++it) {
-        const bool contactsOkay = SolveContactPositions(states, pcs, contactCount);
-        bool jointsOkay = RevolutePins::SolvePositions(states, s.pinPositionRows.data(), pinCount);
-        for (int32_t i = 0; i < otherCount; ++i)
-            jointsOkay = others[i]->SolvePositionConstraints(data) && jointsOkay;
-        if (contactsOkay && jointsOkay) {
-            positionSolved = true;
-            break;
+namespace {
+
+template <typename W>
+void WarmStartColours(WorldScratch& s, std::vector<WideContact<W>>& wide, StepContext* context) {
+    for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
+        WideContactSolver<W>::WarmStart(context, wide.data() + s.colours[c].begin, s.colours[c].count);
+}
+
+template <typename W>
+void SolveColours(WorldScratch& s, std::vector<WideContact<W>>& wide, StepContext* context, bool useBias) {
+    for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
+        WideContactSolver<W>::Solve(context, wide.data() + s.colours[c].begin, s.colours[c].count, useBias);
+}
+
+template <typename W>
+void RestitutionColours(WorldScratch& s, std::vector<WideContact<W>>& wide, StepContext* context) {
+    for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
+        WideContactSolver<W>::Restitution(context, wide.data() + s.colours[c].begin, s.colours[c].count);
+}
+
+template <typename W>
+void UnpackColours(WorldScratch& s, std::vector<WideContact<W>>& wide) {
+    for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
+        const std::vector<int32_t>& order = s.graph.Colour(c);
+        WideContactSolver<W>::Unpack(wide.data() + s.colours[c].begin, order.data(), static_cast<int32_t>(order.size()),
+                                     s.constraints.data());
+    }
+}
+
+} // namespace
+
+void WorldSolver::WarmStart(World* world, StepContext* context) {
+    WorldScratch& s = *world->m_scratch;
+    for (Joint* joint : s.joints)
+        WarmStartJoint(joint, context);
+    const std::vector<int32_t>& overflow = s.graph.Overflow();
+    WarmStartContacts(context, s.constraints.data(), overflow.data(), static_cast<int32_t>(overflow.size()));
+    if (world->m_portableLanes)
+        WarmStartColours(s, s.widePortable, context);
+    else
+        WarmStartColours(s, s.wide, context);
+}
+
+void WorldSolver::SolveConstraints(World* world, StepContext* context, bool useBias) {
+    WorldScratch& s = *world->m_scratch;
+    for (Joint* joint : s.joints)
+        SolveJoint(joint, context, useBias);
+    const std::vector<int32_t>& overflow = s.graph.Overflow();
+    SolveContacts(context, s.constraints.data(), overflow.data(), static_cast<int32_t>(overflow.size()), useBias);
+    if (world->m_portableLanes)
+        SolveColours(s, s.widePortable, context, useBias);
+    else
+        SolveColours(s, s.wide, context, useBias);
+}
+
+void WorldSolver::IntegratePositions(StepContext* context) {
+    const float h = context->h;
+    for (int32_t i = 0; i < context->bodyCount; ++i) {
+        BodyState& state = context->states[i];
+        state.dq = IntegrateRotation(state.dq, h * state.w);
+        state.dp += h * state.v;
+        context->sims[i].angleSum += h * state.w;
+    }
+}
+
+void WorldSolver::ApplyRestitution(World* world, StepContext* context) {
+    WorldScratch& s = *world->m_scratch;
+    const std::vector<int32_t>& overflow = s.graph.Overflow();
+    ApplyContactRestitution(context, s.constraints.data(), overflow.data(), static_cast<int32_t>(overflow.size()));
+    if (world->m_portableLanes)
+        RestitutionColours(s, s.widePortable, context);
+    else
+        RestitutionColours(s, s.wide, context);
+}
+
+void WorldSolver::StoreImpulses(World* world, StepContext* context) {
+    (void)context;
+    WorldScratch& s = *world->m_scratch;
+    if (world->m_portableLanes)
+        UnpackColours(s, s.widePortable);
+    else
+        UnpackColours(s, s.wide);
+    const std::size_t count = s.contacts.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        Manifold& manifold = s.contacts[i]->m_manifold;
+        const ContactConstraint& cc = s.constraints[i];
+        for (int32_t j = 0; j < manifold.pointCount; ++j) {
+            manifold.points[j].normalImpulse = cc.points[j].normalImpulse;
+            manifold.points[j].tangentImpulse = cc.points[j].tangentImpulse;
         }
     }
-    profile->solvePosition += lap();
+}
 
-    // Back to the bodies.
-    for (int32_t i = 0; i < bodyCount; ++i) {
-        Body* b = bodies[i];
-        if (b->m_type == staticBody) continue;
-        const SolverBody& state = states[island.bodyBegin + i];
-        b->m_sweep.c = state.c;
-        b->m_sweep.a = state.a;
+void WorldSolver::FinalizeBodies(World* world, StepContext* context) {
+    WorldScratch& s = *world->m_scratch;
+    s.fastBodies.clear();
+    s.bulletBodies.clear();
+    const bool continuous = world->m_continuousPhysics;
+    const float dt = context->dt;
+    constexpr float twoPi = 2.0f * pi;
+    for (int32_t i = 0; i < context->bodyCount; ++i) {
+        const BodyState& state = context->states[i];
+        const BodySim& sim = context->sims[i];
+        Body* b = sim.body;
+        // The new pose from the motion since the start of the step. The angle is the rotation's, taken to the
+        // turn that the summed substep angles reached (a fast spinner may pass half a turn in one step).
+        const Vec2 center = sim.center0 + state.dp;
+        Rot q = Mul(sim.xf0.q, state.dq);
+        const float mag = std::sqrt(q.s * q.s + q.c * q.c);
+        q.s /= mag;
+        q.c /= mag;
+        float delta = std::atan2(state.dq.s, state.dq.c);
+        delta += twoPi * std::round((sim.angleSum - delta) / twoPi);
+        b->m_sweep.c = center;
+        b->m_sweep.a = sim.angle0 + delta;
+        b->m_xf.q = q;
+        b->m_xf.p = center - Mul(q, sim.localCenter);
         b->m_linearVelocity = state.v;
         b->m_angularVelocity = state.w;
-        b->SynchronizeTransform();
+
+        if (!continuous || (state.flags & e_stateDynamic) == 0) continue;
+        // Fast enough to pass half its smallest size in a step: continuous collision.
+        const float travel = dt * (state.v.Length() + Abs(state.w) * sim.maxExtent);
+        if (0.5f * sim.minExtent >= travel) continue;
+        if ((state.flags & e_stateBullet) != 0)
+            s.bulletBodies.push_back(i);
+        else
+            s.fastBodies.push_back(i);
     }
+}
 
-    Report(world->m_contactManager.m_contactListener, contacts, vcs, contactCount);
+void WorldSolver::ReportPostSolve(World* world, const StepContext& context) {
+    (void)context;
+    ContactListener* listener = world->m_contactManager.m_contactListener;
+    if (listener == nullptr) return;
+    WorldScratch& s = *world->m_scratch;
+    const std::size_t count = s.contacts.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const ContactConstraint& cc = s.constraints[i];
+        ContactImpulse impulse;
+        impulse.count = cc.pointCount;
+        for (int32_t j = 0; j < cc.pointCount; ++j) {
+            impulse.normalImpulses[j] = cc.points[j].totalNormalImpulse;
+            impulse.tangentImpulses[j] = cc.points[j].totalTangentImpulse;
+        }
+        listener->PostSolve(s.contacts[i], &impulse);
+    }
+}
 
-    // Sleep: the island sleeps when every body in it has rested for timeToSleep.
-    if (world->m_allowSleep) {
+void WorldSolver::Sleep(World* world, const StepContext& context) {
+    WorldScratch& s = *world->m_scratch;
+    constexpr float linTolSqr = linearSleepTolerance * linearSleepTolerance;
+    constexpr float angTolSqr = angularSleepTolerance * angularSleepTolerance;
+    const float dt = context.dt;
+    for (const IslandRange& island : s.islands) {
         float minSleepTime = 3.4e38f;
-        constexpr float linTolSqr = linearSleepTolerance * linearSleepTolerance;
-        constexpr float angTolSqr = angularSleepTolerance * angularSleepTolerance;
-        for (int32_t i = 0; i < bodyCount; ++i) {
-            Body* b = bodies[i];
-            if (b->m_type == staticBody) continue;
+        for (int32_t i = island.bodyBegin; i < island.bodyBegin + island.bodyCount; ++i) {
+            Body* b = s.bodies[static_cast<std::size_t>(i)];
             if ((b->m_flags & Body::e_autoSleepFlag) == 0 || b->m_angularVelocity * b->m_angularVelocity > angTolSqr ||
                 Dot(b->m_linearVelocity, b->m_linearVelocity) > linTolSqr) {
                 b->m_sleepTime = 0.0f;
                 minSleepTime = 0.0f;
             } else {
-                b->m_sleepTime += h;
+                b->m_sleepTime += dt;
                 minSleepTime = Min(minSleepTime, b->m_sleepTime);
             }
         }
-        if (minSleepTime >= timeToSleep && positionSolved) {
-            for (int32_t i = 0; i < bodyCount; ++i)
-                bodies[i]->SetAwake(false);
+        if (world->m_allowSleep && minSleepTime >= timeToSleep) {
+            for (int32_t i = island.bodyBegin; i < island.bodyBegin + island.bodyCount; ++i)
+                s.bodies[static_cast<std::size_t>(i)]->SetAwake(false);
         }
     }
 }
 
-void World::Solve(const TimeStep& step) {
-    WorldSolver::BuildIslands(this);
-    WorldScratch& s = *m_scratch;
-    for (const IslandRange& island : s.islands)
-        WorldSolver::SolveIsland(this, step, island, &m_profile);
-
-    // Move the broad-phase proxies of the bodies that moved (exactly the island bodies), then look for new pairs.
-    // Clear the island flags on the way, for the time-of-impact pass and the next step's build.
-    Timer timer;
+void WorldSolver::UpdateBroadPhase(World* world) {
+    WorldScratch& s = *world->m_scratch;
+    // Move the proxies of the bodies that moved (the awake set), and clear the island flags for the next step.
     for (Body* b : s.bodies) {
         b->m_flags &= ~Body::e_islandFlag;
-        if (b->GetType() == staticBody) continue;
+        b->m_islandIndex = -1;
         b->SynchronizeFixtures();
     }
     for (Contact* c : s.contacts)
         c->m_flags &= ~Contact::e_islandFlag;
     for (Joint* j : s.joints)
         j->m_islandFlag = false;
-    m_contactManager.FindNewContacts();
-    m_profile.broadphase += timer.GetMilliseconds();
+    world->m_contactManager.FindNewContacts();
+}
+
+void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* profile) {
+    Timer timer;
+    BuildIslands(world);
+    profile->islands = timer.Lap();
+
+    StepContext context;
+    context.dt = dt;
+    context.inv_dt = 1.0f / dt;
+    context.subStepCount = subStepCount;
+    context.h = dt / static_cast<float>(subStepCount);
+    context.inv_h = 1.0f / context.h;
+    context.dtRatio = world->m_inv_dt0 * dt;
+    context.enableWarmStarting = world->m_warmStarting;
+    // Contacts no stiffer than a quarter of the substep rate: stiffer springs are not resolved by the substeps.
+    const float contactHertz = Min(world->m_contactHertz, 0.25f * static_cast<float>(subStepCount) * context.inv_dt);
+    context.contactSoftness = MakeSoft(contactHertz, world->m_contactDampingRatio, context.h);
+    context.staticSoftness = MakeSoft(2.0f * contactHertz, world->m_contactDampingRatio, context.h);
+    context.jointSoftness = MakeSoft(world->m_jointHertz, world->m_jointDampingRatio, context.h);
+    context.restitutionThreshold = world->m_restitutionThreshold;
+    context.maxContactPushSpeed = world->m_contactPushSpeed;
+    context.maxLinearSpeed = maxTranslation * context.inv_dt;
+
+    PrepareBodies(world, &context);
+    PrepareConstraints(world, &context);
+    profile->prepare = timer.Lap();
+
+    for (int32_t i = 0; i < subStepCount; ++i) {
+        IntegrateVelocities(&context);
+        profile->integrateVelocities += timer.Lap();
+        WarmStart(world, &context);
+        profile->warmStart += timer.Lap();
+        SolveConstraints(world, &context, true);
+        profile->solveConstraints += timer.Lap();
+        IntegratePositions(&context);
+        profile->integratePositions += timer.Lap();
+        SolveConstraints(world, &context, false);
+        profile->relax += timer.Lap();
+    }
+    ApplyRestitution(world, &context);
+    profile->restitution = timer.Lap();
+    StoreImpulses(world, &context);
+    profile->storeImpulses = timer.Lap();
+
+    FinalizeBodies(world, &context);
+    ReportPostSolve(world, context);
+    Sleep(world, context);
+    profile->finalize = timer.Lap();
+
+    SolveContinuous(world, &context);
+    profile->continuous = timer.Lap();
+
+    UpdateBroadPhase(world);
+    profile->broadphase += timer.Lap();
 }
 
 } // namespace tumble

@@ -1,36 +1,57 @@
-// The step's solver stages, declared together because they share the friends' access to Body, Contact, Joint and
-// World internals. Implemented in world_solve.cpp (islands) and world_toi.cpp (continuous collision).
+// The step's solver stages (spec/solver.md "The step"), declared together because they share the friends' access
+// to Body, Contact, Fixture, Joint and World internals. Implemented in world_solve.cpp (islands, the soft step,
+// finalising and sleep) and world_continuous.cpp (continuous collision).
 #pragma once
 
 #include <cstdint>
 
-#include "tumble/time_step.h"
+#include "../solver/step_context.h"
+#include "tumble/math.h"
 #include "world_scratch.h"
 
 namespace tumble {
 
 class Body;
 class Contact;
-class ContactListener;
 class World;
+struct Profile;
 
 struct WorldSolver {
-    /// Builds every island of the step into the scratch arrays (depth-first search, Section 6.5.4).
+    /// What the contact solver reads of a contact's bodies.
+    struct ContactBodies {
+        Transform xfA, xfB;
+        float radiusA, radiusB;
+        Vec2 centerA, centerB;
+        float invMassA, invIA, invMassB, invIB;
+    };
+    static ContactBodies BodiesOf(const Contact* contact);
+    static SolverBodyRef SolverBodyRefOf(const Body* body);
+
+    /// The awake set: islands of awake bodies connected by touching contacts and joints (depth-first search,
+    /// Section 6.5.4), their contacts and joints; gives each body its solver index.
     static void BuildIslands(World* world);
-    /// Integrates, solves velocities and positions, and puts the island to sleep when it rests.
-    static void SolveIsland(World* world, const TimeStep& step, const IslandRange& island, Profile* profile);
-    /// PostSolve for each solved contact.
-    static void Report(ContactListener* listener, Contact* const* contacts, const ContactVelocityConstraint* vcs,
-                       int32_t count);
-    /// Whether a contact can have a time-of-impact event at all (a bullet's, or a dynamic body's against a static or
-    /// kinematic one; never a sensor's).
-    static bool IsTOICandidate(const Contact* contact);
-    /// The contact's time of impact as a fraction of the step (1: none), computed or taken from its cache.
-    static float EvaluateTOI(Contact* contact);
-    /// Continuous collision for the whole step.
-    static void SolveTOI(World* world, const TimeStep& step);
-    /// Solves the small island of one time-of-impact event over the rest of the step.
-    static void SolveTOIIsland(World* world, const TimeStep& subStep, int32_t toiIndexA, int32_t toiIndexB);
+    /// The soft step over the awake set, then sleep, continuous collision and the broad-phase update.
+    static void Step(World* world, float dt, int32_t subStepCount, Profile* profile);
+
+    // Stages of Step (world_solve.cpp).
+    static void PrepareBodies(World* world, StepContext* context);
+    static void PrepareConstraints(World* world, StepContext* context);
+    static void IntegrateVelocities(StepContext* context);
+    static void WarmStart(World* world, StepContext* context);
+    static void SolveConstraints(World* world, StepContext* context, bool useBias);
+    static void IntegratePositions(StepContext* context);
+    static void ApplyRestitution(World* world, StepContext* context);
+    static void StoreImpulses(World* world, StepContext* context);
+    static void FinalizeBodies(World* world, StepContext* context);
+    static void ReportPostSolve(World* world, const StepContext& context);
+    static void Sleep(World* world, const StepContext& context);
+    static void UpdateBroadPhase(World* world);
+
+    // Continuous collision (world_continuous.cpp): a fast body is moved back to its first time of impact
+    // against static bodies (a bullet: against any other body too); no second solve.
+    static void SolveContinuous(World* world, StepContext* context);
+    static void SweepBody(World* world, int32_t solverIndex, bool bullet);
+    static bool ShouldCollide(const Body* a, const Body* b);
 };
 
 } // namespace tumble

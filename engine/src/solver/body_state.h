@@ -46,6 +46,10 @@ struct BodySim {
     float invI = 0.0f;     ///< 1 / rotational inertia about the centre of mass (1/(kg m^2))
     float minExtent = 0.0f; ///< the smallest half-size of the body's shapes, for continuous collision (m)
     float maxExtent = 0.0f; ///< the largest distance of a shape point from the centre of mass (m)
+    Vec2 deltaV;                       ///< velocity change per substep from gravity and forces (m/s)
+    float deltaW = 0.0f;               ///< angular velocity change per substep from torques (rad/s)
+    float linearDampingFactor = 1.0f;  ///< 1 / (1 + h linearDamping)
+    float angularDampingFactor = 1.0f; ///< 1 / (1 + h angularDamping)
     Body* body = nullptr;
 };
 

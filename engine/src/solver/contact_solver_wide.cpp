@@ -1,0 +1,353 @@
+// The contact solver on SIMD lanes: see contact_solver_wide.h. The formulas are those of contact_solver.cpp
+// (and of contact_constraint.h's comment), written once over a lane type W.
+#include "contact_solver_wide.h"
+
+namespace tumble {
+
+namespace {
+
+/// The states of W lanes' bodies, one register per field.
+template <typename W>
+struct WideBody {
+    W vx, vy, w;
+    W dpx, dpy, dqs, dqc;
+};
+
+template <typename W>
+const BodyState* LaneState(const BodyState* states, int32_t index) {
+    return index >= 0 ? states + index : &identityBodyState;
+}
+
+/// Gathers any width lane by lane.
+template <typename W>
+WideBody<W> Gather(const BodyState* states, const int32_t* indices) {
+    alignas(32) float f[7][W::width];
+    for (int i = 0; i < W::width; ++i) {
+        const BodyState* s = LaneState<W>(states, indices[i]);
+        f[0][i] = s->v.x;
+        f[1][i] = s->v.y;
+        f[2][i] = s->w;
+        f[3][i] = s->dp.x;
+        f[4][i] = s->dp.y;
+        f[5][i] = s->dq.s;
+        f[6][i] = s->dq.c;
+    }
+    return WideBody<W>{W::Load(f[0]), W::Load(f[1]), W::Load(f[2]), W::Load(f[3]),
+                       W::Load(f[4]), W::Load(f[5]), W::Load(f[6])};
+}
+
+/// Writes the velocities back to the lanes' dynamic bodies (static and kinematic bodies are not changed by
+/// contacts, and empty lanes have no body).
+template <typename W>
+void Scatter(BodyState* states, const int32_t* indices, const WideBody<W>& b) {
+    alignas(32) float f[3][W::width];
+    b.vx.Store(f[0]);
+    b.vy.Store(f[1]);
+    b.w.Store(f[2]);
+    for (int i = 0; i < W::width; ++i) {
+        const int32_t index = indices[i];
+        if (index < 0) continue;
+        BodyState& s = states[index];
+        if ((s.flags & e_stateDynamic) == 0) continue;
+        s.v.x = f[0][i];
+        s.v.y = f[1][i];
+        s.w = f[2][i];
+    }
+}
+
+#if TUMBLE_HAVE_SSE2
+// SSE2: each BodyState is two quads (vx vy w flags | dpx dpy dqs dqc); a 4x4 transpose turns four bodies' quads
+// into one register per field.
+template <>
+WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* states, const int32_t* indices) {
+    const BodyState* s0 = LaneState<simd::FloatW4Sse>(states, indices[0]);
+    const BodyState* s1 = LaneState<simd::FloatW4Sse>(states, indices[1]);
+    const BodyState* s2 = LaneState<simd::FloatW4Sse>(states, indices[2]);
+    const BodyState* s3 = LaneState<simd::FloatW4Sse>(states, indices[3]);
+    __m128 a0 = _mm_loadu_ps(&s0->v.x), a1 = _mm_loadu_ps(&s1->v.x);
+    __m128 a2 = _mm_loadu_ps(&s2->v.x), a3 = _mm_loadu_ps(&s3->v.x);
+    __m128 b0 = _mm_loadu_ps(&s0->dp.x), b1 = _mm_loadu_ps(&s1->dp.x);
+    __m128 b2 = _mm_loadu_ps(&s2->dp.x), b3 = _mm_loadu_ps(&s3->dp.x);
+    _MM_TRANSPOSE4_PS(a0, a1, a2, a3);
+    _MM_TRANSPOSE4_PS(b0, b1, b2, b3);
+    return WideBody<simd::FloatW4Sse>{{a0}, {a1}, {a2}, {b0}, {b1}, {b2}, {b3}};
+}
+
+template <>
+void Scatter<simd::FloatW4Sse>(BodyState* states, const int32_t* indices, const WideBody<simd::FloatW4Sse>& b) {
+    // The fourth row is overwritten with each body's own flags below, so it may start as anything.
+    __m128 r0 = b.vx.v, r1 = b.vy.v, r2 = b.w.v, r3 = _mm_setzero_ps();
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    const __m128 rows[4] = {r0, r1, r2, r3};
+    for (int i = 0; i < 4; ++i) {
+        const int32_t index = indices[i];
+        if (index < 0) continue;
+        BodyState& s = states[index];
+        if ((s.flags & e_stateDynamic) == 0) continue;
+        alignas(16) float f[4];
+        _mm_store_ps(f, rows[i]);
+        s.v.x = f[0];
+        s.v.y = f[1];
+        s.w = f[2];
+    }
+}
+#endif
+
+template <typename W>
+struct Lanes {
+    alignas(32) float f[W::width];
+};
+
+} // namespace
+
+template <typename W>
+void WideContactSolver<W>::Pack(const ContactConstraint* constraints, const int32_t* order, int32_t count,
+                                WideContact<W>* out) {
+    constexpr int width = W::width;
+    const int32_t wideCount = WideCount(count);
+    for (int32_t wi = 0; wi < wideCount; ++wi) {
+        WideContact<W>& wc = out[wi];
+        // Field by field through lane arrays: empty lanes get zeros (no mass, no impulse).
+        Lanes<W> mA{}, iA{}, mB{}, iB{}, nx{}, ny{}, fr{}, ts{}, re{}, br{}, ms{}, is{};
+        Lanes<W> p[2][12]{};
+        bool anyRestitution = false;
+        for (int lane = 0; lane < width; ++lane) {
+            const int32_t k = wi * width + lane;
+            wc.indexA[lane] = -1;
+            wc.indexB[lane] = -1;
+            if (k >= count) continue;
+            const ContactConstraint& cc = constraints[order[k]];
+            wc.indexA[lane] = cc.indexA;
+            wc.indexB[lane] = cc.indexB;
+            mA.f[lane] = cc.invMassA;
+            iA.f[lane] = cc.invIA;
+            mB.f[lane] = cc.invMassB;
+            iB.f[lane] = cc.invIB;
+            nx.f[lane] = cc.normal.x;
+            ny.f[lane] = cc.normal.y;
+            fr.f[lane] = cc.friction;
+            ts.f[lane] = cc.tangentSpeed;
+            re.f[lane] = cc.restitution;
+            anyRestitution = anyRestitution || cc.restitution != 0.0f;
+            br.f[lane] = cc.softness.biasRate;
+            ms.f[lane] = cc.softness.massScale;
+            is.f[lane] = cc.softness.impulseScale;
+            for (int j = 0; j < 2; ++j) {
+                const ContactConstraintPoint& cp = cc.points[j];
+                const float values[12] = {cp.anchorA.x,        cp.anchorA.y,          cp.anchorB.x,
+                                          cp.anchorB.y,        cp.baseSeparation,     cp.relativeVelocity,
+                                          cp.normalImpulse,    cp.tangentImpulse,     cp.totalNormalImpulse,
+                                          cp.totalTangentImpulse, cp.normalMass,      cp.tangentMass};
+                for (int v = 0; v < 12; ++v)
+                    p[j][v].f[lane] = values[v];
+            }
+        }
+        wc.invMassA = W::Load(mA.f);
+        wc.invIA = W::Load(iA.f);
+        wc.invMassB = W::Load(mB.f);
+        wc.invIB = W::Load(iB.f);
+        wc.normalX = W::Load(nx.f);
+        wc.normalY = W::Load(ny.f);
+        wc.friction = W::Load(fr.f);
+        wc.tangentSpeed = W::Load(ts.f);
+        wc.restitution = W::Load(re.f);
+        wc.biasRate = W::Load(br.f);
+        wc.massScale = W::Load(ms.f);
+        wc.impulseScale = W::Load(is.f);
+        wc.anyRestitution = anyRestitution;
+        for (int j = 0; j < 2; ++j) {
+            WidePoint<W>& wp = wc.points[j];
+            W* fields[12] = {&wp.anchorAx,       &wp.anchorAy,       &wp.anchorBx,           &wp.anchorBy,
+                             &wp.baseSeparation, &wp.relativeVelocity, &wp.normalImpulse,    &wp.tangentImpulse,
+                             &wp.totalNormalImpulse, &wp.totalTangentImpulse, &wp.normalMass, &wp.tangentMass};
+            for (int v = 0; v < 12; ++v)
+                *fields[v] = W::Load(p[j][v].f);
+        }
+    }
+}
+
+template <typename W>
+void WideContactSolver<W>::Unpack(const WideContact<W>* in, const int32_t* order, int32_t count,
+                                  ContactConstraint* constraints) {
+    constexpr int width = W::width;
+    const int32_t wideCount = WideCount(count);
+    for (int32_t wi = 0; wi < wideCount; ++wi) {
+        const WideContact<W>& wc = in[wi];
+        Lanes<W> values[2][4];
+        for (int j = 0; j < 2; ++j) {
+            wc.points[j].normalImpulse.Store(values[j][0].f);
+            wc.points[j].tangentImpulse.Store(values[j][1].f);
+            wc.points[j].totalNormalImpulse.Store(values[j][2].f);
+            wc.points[j].totalTangentImpulse.Store(values[j][3].f);
+        }
+        for (int lane = 0; lane < width; ++lane) {
+            const int32_t k = wi * width + lane;
+            if (k >= count) break;
+            ContactConstraint& cc = constraints[order[k]];
+            for (int j = 0; j < 2; ++j) {
+                cc.points[j].normalImpulse = values[j][0].f[lane];
+                cc.points[j].tangentImpulse = values[j][1].f[lane];
+                cc.points[j].totalNormalImpulse = values[j][2].f[lane];
+                cc.points[j].totalTangentImpulse = values[j][3].f[lane];
+            }
+        }
+    }
+}
+
+template <typename W>
+void WideContactSolver<W>::WarmStart(StepContext* context, WideContact<W>* contacts, int32_t wideCount) {
+    BodyState* states = context->states;
+    for (int32_t wi = 0; wi < wideCount; ++wi) {
+        WideContact<W>& c = contacts[wi];
+        WideBody<W> A = Gather<W>(states, c.indexA);
+        WideBody<W> B = Gather<W>(states, c.indexB);
+        const W tx = c.normalY;
+        const W ty = W::Zero() - c.normalX;
+        for (int j = 0; j < 2; ++j) {
+            const WidePoint<W>& p = c.points[j];
+            const W Px = p.normalImpulse * c.normalX + p.tangentImpulse * tx;
+            const W Py = p.normalImpulse * c.normalY + p.tangentImpulse * ty;
+            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
+            A.vx = A.vx - c.invMassA * Px;
+            A.vy = A.vy - c.invMassA * Py;
+            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+            B.vx = B.vx + c.invMassB * Px;
+            B.vy = B.vy + c.invMassB * Py;
+        }
+        Scatter<W>(states, c.indexA, A);
+        Scatter<W>(states, c.indexB, B);
+    }
+}
+
+template <typename W>
+void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts, int32_t wideCount, bool useBias) {
+    BodyState* states = context->states;
+    const W inv_h = W::Splat(context->inv_h);
+    const W minBias = W::Splat(-context->maxContactPushSpeed);
+    const W slop = W::Splat(contactSlop);
+    const W zero = W::Zero();
+    const W one = W::Splat(1.0f);
+    for (int32_t wi = 0; wi < wideCount; ++wi) {
+        WideContact<W>& c = contacts[wi];
+        WideBody<W> A = Gather<W>(states, c.indexA);
+        WideBody<W> B = Gather<W>(states, c.indexB);
+        const W dpx = B.dpx - A.dpx;
+        const W dpy = B.dpy - A.dpy;
+        const W nx = c.normalX, ny = c.normalY;
+
+        for (int j = 0; j < 2; ++j) {
+            WidePoint<W>& p = c.points[j];
+            // Current separation: the anchors turned by the rotations since the start of the step.
+            const W prAx = A.dqc * p.anchorAx - A.dqs * p.anchorAy;
+            const W prAy = A.dqs * p.anchorAx + A.dqc * p.anchorAy;
+            const W prBx = B.dqc * p.anchorBx - B.dqs * p.anchorBy;
+            const W prBy = B.dqs * p.anchorBx + B.dqc * p.anchorBy;
+            const W dx = dpx + prBx - prAx;
+            const W dy = dpy + prBy - prAy;
+            const W s = p.baseSeparation + (dx * nx + dy * ny) + slop;
+            const W apart = GreaterThan(s, zero);
+            const W speculative = s * inv_h;
+            W bias, massScale, impulseScale;
+            if (useBias) {
+                bias = Select(apart, speculative, Max(c.biasRate * s, minBias));
+                massScale = Select(apart, one, c.massScale);
+                impulseScale = Select(apart, zero, c.impulseScale);
+            } else {
+                bias = Select(apart, speculative, zero);
+                massScale = one;
+                impulseScale = zero;
+            }
+            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
+            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            const W vn = dvx * nx + dvy * ny;
+            W impulse = zero - p.normalMass * massScale * (vn + bias) - impulseScale * p.normalImpulse;
+            const W newImpulse = Max(p.normalImpulse + impulse, zero);
+            impulse = newImpulse - p.normalImpulse;
+            p.normalImpulse = newImpulse;
+            const W Px = impulse * nx, Py = impulse * ny;
+            A.vx = A.vx - c.invMassA * Px;
+            A.vy = A.vy - c.invMassA * Py;
+            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
+            B.vx = B.vx + c.invMassB * Px;
+            B.vy = B.vy + c.invMassB * Py;
+            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+        }
+
+        const W tx = ny;
+        const W ty = zero - nx;
+        for (int j = 0; j < 2; ++j) {
+            WidePoint<W>& p = c.points[j];
+            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
+            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            const W vt = dvx * tx + dvy * ty - c.tangentSpeed;
+            W impulse = zero - p.tangentMass * vt;
+            const W maxFriction = c.friction * p.normalImpulse;
+            const W newImpulse = Max(zero - maxFriction, Min(p.tangentImpulse + impulse, maxFriction));
+            impulse = newImpulse - p.tangentImpulse;
+            p.tangentImpulse = newImpulse;
+            const W Px = impulse * tx, Py = impulse * ty;
+            A.vx = A.vx - c.invMassA * Px;
+            A.vy = A.vy - c.invMassA * Py;
+            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
+            B.vx = B.vx + c.invMassB * Px;
+            B.vy = B.vy + c.invMassB * Py;
+            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+        }
+
+        if (!useBias) {
+            for (int j = 0; j < 2; ++j) {
+                c.points[j].totalNormalImpulse = c.points[j].totalNormalImpulse + c.points[j].normalImpulse;
+                c.points[j].totalTangentImpulse = c.points[j].totalTangentImpulse + c.points[j].tangentImpulse;
+            }
+        }
+        Scatter<W>(states, c.indexA, A);
+        Scatter<W>(states, c.indexB, B);
+    }
+}
+
+template <typename W>
+void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* contacts, int32_t wideCount) {
+    BodyState* states = context->states;
+    const W threshold = W::Splat(-context->restitutionThreshold);
+    const W zero = W::Zero();
+    const W one = W::Splat(1.0f);
+    for (int32_t wi = 0; wi < wideCount; ++wi) {
+        WideContact<W>& c = contacts[wi];
+        if (!c.anyRestitution) continue;
+        WideBody<W> A = Gather<W>(states, c.indexA);
+        WideBody<W> B = Gather<W>(states, c.indexB);
+        const W nx = c.normalX, ny = c.normalY;
+        const W bouncy = GreaterThan(c.restitution, zero);
+        for (int j = 0; j < 2; ++j) {
+            WidePoint<W>& p = c.points[j];
+            // Lanes that approached fast enough, were pushed, and bounce.
+            const W fast = Select(GreaterThan(threshold, p.relativeVelocity), one, zero);
+            const W pushed = Select(GreaterThan(p.totalNormalImpulse, zero), fast, zero);
+            const W apply = GreaterThan(Select(bouncy, pushed, zero), zero);
+            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
+            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            const W vn = dvx * nx + dvy * ny;
+            W impulse = Select(apply, zero - p.normalMass * (vn + c.restitution * p.relativeVelocity), zero);
+            const W newImpulse = Max(p.normalImpulse + impulse, zero);
+            impulse = newImpulse - p.normalImpulse;
+            p.normalImpulse = newImpulse;
+            p.totalNormalImpulse = p.totalNormalImpulse + impulse;
+            const W Px = impulse * nx, Py = impulse * ny;
+            A.vx = A.vx - c.invMassA * Px;
+            A.vy = A.vy - c.invMassA * Py;
+            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
+            B.vx = B.vx + c.invMassB * Px;
+            B.vy = B.vy + c.invMassB * Py;
+            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+        }
+        Scatter<W>(states, c.indexA, A);
+        Scatter<W>(states, c.indexB, B);
+    }
+}
+
+template struct WideContactSolver<simd::FloatW>;
+#if !TUMBLE_SIMD_IS_PORTABLE
+template struct WideContactSolver<simd::FloatWPortable>;
+#endif
+
+} // namespace tumble

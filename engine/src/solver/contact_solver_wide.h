@@ -1,0 +1,58 @@
+// The contact solver on SIMD lanes (spec/solver.md "SIMD"): the contacts of one graph colour share no dynamic
+// body, so W of them are solved at once, one per lane, and their bodies' states are gathered into wide registers
+// and scattered back without conflicts. The arithmetic is contact_solver.cpp's, operation for operation; an
+// empty lane has zero masses and points at the identity state, so it computes zeros and writes nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "body_state.h"
+#include "contact_constraint.h"
+#include "simd.h"
+#include "step_context.h"
+
+namespace tumble {
+
+/// One point of W lanes' constraints.
+template <typename W>
+struct WidePoint {
+    W anchorAx, anchorAy, anchorBx, anchorBy;
+    W baseSeparation;
+    W relativeVelocity;
+    W normalImpulse, tangentImpulse;
+    W totalNormalImpulse, totalTangentImpulse;
+    W normalMass, tangentMass;
+};
+
+/// W contact constraints, one per lane. indexA/indexB -1: no state (static body, or an empty lane).
+template <typename W>
+struct WideContact {
+    int32_t indexA[W::width];
+    int32_t indexB[W::width];
+    W invMassA, invIA, invMassB, invIB;
+    W normalX, normalY;
+    W friction, tangentSpeed, restitution;
+    W biasRate, massScale, impulseScale;
+    WidePoint<W> points[2];
+    bool anyRestitution; ///< some lane bounces: the restitution stage skips the others
+};
+
+/// The solver stages on packed lanes. Pack copies scalar constraints in (order[0, count) of constraints) and
+/// Unpack copies the impulses back, so that the step's other stages see one kind of constraint.
+template <typename W>
+struct WideContactSolver {
+    static int32_t WideCount(int32_t count) { return (count + W::width - 1) / W::width; }
+    static void Pack(const ContactConstraint* constraints, const int32_t* order, int32_t count, WideContact<W>* out);
+    static void Unpack(const WideContact<W>* in, const int32_t* order, int32_t count, ContactConstraint* constraints);
+    static void WarmStart(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
+    static void Solve(StepContext* context, WideContact<W>* contacts, int32_t wideCount, bool useBias);
+    static void Restitution(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
+};
+
+extern template struct WideContactSolver<simd::FloatW>;
+#if !TUMBLE_SIMD_IS_PORTABLE
+extern template struct WideContactSolver<simd::FloatWPortable>;
+#endif
+
+} // namespace tumble
