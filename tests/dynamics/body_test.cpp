@@ -88,9 +88,11 @@ TEST(Body, ForceGivesExactVelocityChange) {
     Body* body = scenes::Box(&world, Vec2(0.0f, 0.0f), 0.5f, 0.5f, 0.0f, 2.0f); // 2 kg
     body->ApplyForceToCenter(Vec2(6.0f, 0.0f));
     scenes::Run(&world, 1);
-    // Semi-implicit Euler: v = F/m dt, x = v dt.
+    // Semi-implicit Euler over the step's n = 4 substeps of h = dt / 4 (8 velocity iterations): v = F/m dt,
+    // x = sum of h v_k = a h^2 n (n + 1) / 2.
+    const float h = dt / 4.0f;
     EXPECT_FLOAT_EQ(body->GetLinearVelocity().x, 3.0f * dt);
-    EXPECT_FLOAT_EQ(body->GetPosition().x, 3.0f * dt * dt);
+    EXPECT_FLOAT_EQ(body->GetPosition().x, 3.0f * h * h * 10.0f);
     // Forces are cleared after each step.
     scenes::Run(&world, 1);
     EXPECT_FLOAT_EQ(body->GetLinearVelocity().x, 3.0f * dt);
@@ -145,10 +147,11 @@ TEST(Body, ProjectileFollowsTheParabola) {
     Body* body = world.CreateBody(&bd);
     const int32_t n = 60;
     scenes::Run(&world, n);
-    // Semi-implicit Euler: y_n = n h v0 - g h^2 n (n + 1) / 2.
-    const float h = dt;
-    EXPECT_NEAR(body->GetPosition().x, 3.0f * n * h, 1e-4f);
-    EXPECT_NEAR(body->GetPosition().y, 4.0f * n * h - 10.0f * h * h * n * (n + 1) / 2.0f, 1e-4f);
+    // Semi-implicit Euler over m = 4 n substeps of h = dt / 4: y_m = m h v0 - g h^2 m (m + 1) / 2.
+    const float h = dt / 4.0f;
+    const float m = 4.0f * n;
+    EXPECT_NEAR(body->GetPosition().x, 3.0f * m * h, 1e-4f);
+    EXPECT_NEAR(body->GetPosition().y, 4.0f * m * h - 10.0f * h * h * m * (m + 1.0f) / 2.0f, 1e-4f);
 }
 
 TEST(Body, DampingAndGravityScale) {
@@ -160,7 +163,9 @@ TEST(Body, DampingAndGravityScale) {
     bd.linearDamping = 2.0f;
     Body* body = world.CreateBody(&bd);
     scenes::Run(&world, 1);
-    EXPECT_FLOAT_EQ(body->GetLinearVelocity().x, 1.0f / (1.0f + 2.0f * dt));
+    // 1 / (1 + h c) per substep, four substeps.
+    const float factor = 1.0f / (1.0f + 2.0f * dt / 4.0f);
+    EXPECT_FLOAT_EQ(body->GetLinearVelocity().x, factor * factor * factor * factor);
     EXPECT_FLOAT_EQ(body->GetLinearVelocity().y, 0.0f);
     body->SetGravityScale(-1.0f);
     scenes::Run(&world, 1);
@@ -175,7 +180,10 @@ TEST(Body, VelocityAndRotationAreCappedPerStep) {
     body->SetAngularVelocity(1000.0f);
     scenes::Run(&world, 1);
     EXPECT_NEAR(body->GetPosition().x, maxTranslation, 1e-4f);
-    EXPECT_NEAR(body->GetAngle(), maxRotation, 1e-4f);
+    EXPECT_FLOAT_EQ(body->GetAngularVelocity(), maxRotation / dt);
+    // The rotation is integrated as q + h w q_perp, normalised: atan(h w) per substep, a little under h w.
+    EXPECT_NEAR(body->GetAngle(), 4.0f * std::atan(maxRotation / 4.0f), 1e-5f);
+    EXPECT_LT(body->GetAngle(), maxRotation);
 }
 
 TEST(Body, KinematicBodyMovesByItsVelocityAndPushes) {

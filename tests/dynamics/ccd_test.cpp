@@ -1,4 +1,5 @@
-// Continuous collision: time-of-impact sub-stepping keeps fast bodies out of thin walls (Section 8.1).
+// Continuous collision: time of impact and speculative contact points keep fast bodies out of thin walls
+// (Section 8.1).
 #include <gtest/gtest.h>
 
 #include "scenes.h"
@@ -53,15 +54,46 @@ TEST(ContinuousCollision, BulletDoesNotPassThinDynamicPlank) {
     EXPECT_GT(plank->GetLinearVelocity().x, 0.0f);
 }
 
-TEST(ContinuousCollision, WithoutBulletFlagTheBookTunnellingHappens) {
-    // Section 8.1: discrete collision only sees the end of each step; at 100 m/s the ball moves 1.7 m per step and
-    // a 0.1 m plank fits between two steps. Dynamic-dynamic pairs get time of impact only for bullets.
+TEST(ContinuousCollision, SpeculativePointsCatchAFastBodyOnItsWay) {
+    // Section 8.1's tunnelling needs a body that crosses a wall between two steps before any contact exists. Once
+    // the broad phase has paired them (the fat box is stretched along the motion), the solver's speculative points
+    // meet the ball at the plank, bullet or not.
     World world(Vec2(0.0f, 0.0f));
     Body* plank = Wall(&world, dynamicBody);
     Body* ball = Shot(&world, 100.0f, false);
-    scenes::Run(&world, 30);
-    EXPECT_GT(ball->GetPosition().x, plank->GetPosition().x + 1.0f);
+    for (int32_t i = 0; i < 30; ++i) {
+        scenes::Run(&world, 1);
+        ASSERT_LT(ball->GetPosition().x, plank->GetPosition().x) << "step " << i;
+    }
+    EXPECT_GT(plank->GetLinearVelocity().x, 0.0f);
+}
+
+/// A ball that starts a metre before the wall at rest (so no contact exists yet) and is given 100 m/s: the next
+/// step would carry it 1.7 m, through the wall.
+Body* SuddenShot(World* world, bool bullet) {
+    Body* ball = scenes::Ball(world, Vec2(wallX - 1.0f, 0.0f), 0.05f, 10.0f);
+    ball->SetBullet(bullet);
+    scenes::Run(world, 1);
+    ball->SetLinearVelocity(Vec2(100.0f, 0.0f));
+    return ball;
+}
+
+TEST(ContinuousCollision, WithoutBulletFlagTheBookTunnellingHappens) {
+    // Dynamic-dynamic pairs get time of impact only for bullets: a sudden shot passes a dynamic plank.
+    World world(Vec2(0.0f, 0.0f));
+    Body* plank = Wall(&world, dynamicBody);
+    Body* ball = SuddenShot(&world, false);
+    scenes::Run(&world, 1);
+    EXPECT_GT(ball->GetPosition().x, plank->GetPosition().x + 0.5f);
     EXPECT_FLOAT_EQ(plank->GetLinearVelocity().x, 0.0f);
+
+    World bulletWorld(Vec2(0.0f, 0.0f));
+    Body* plank2 = Wall(&bulletWorld, dynamicBody);
+    Body* bullet = SuddenShot(&bulletWorld, true);
+    for (int32_t i = 0; i < 10; ++i) {
+        scenes::Run(&bulletWorld, 1);
+        ASSERT_LT(bullet->GetPosition().x, plank2->GetPosition().x) << "step " << i;
+    }
 }
 
 TEST(ContinuousCollision, CanBeSwitchedOff) {
@@ -69,9 +101,15 @@ TEST(ContinuousCollision, CanBeSwitchedOff) {
     world.SetContinuousPhysics(false);
     EXPECT_FALSE(world.GetContinuousPhysics());
     Wall(&world, staticBody);
-    Body* ball = Shot(&world, 100.0f, false);
-    scenes::Run(&world, 30);
+    Body* ball = SuddenShot(&world, false);
+    scenes::Run(&world, 1);
     EXPECT_GT(ball->GetPosition().x, wallX);
+
+    World on(Vec2(0.0f, 0.0f));
+    Wall(&on, staticBody);
+    Body* caught = SuddenShot(&on, false);
+    scenes::Run(&on, 1);
+    EXPECT_LT(caught->GetPosition().x, wallX - wallHalfThickness);
 }
 
 } // namespace

@@ -156,7 +156,8 @@ TEST(Sensor, ReportsBeginAndEndAndNeverPushes) {
         scenes::Run(&control, 1);
         ASSERT_EQ(ball->GetPosition(), free->GetPosition()) << "step " << i;
         ASSERT_EQ(ball->GetLinearVelocity(), free->GetLinearVelocity());
-        inside = y - 0.25f < 6.0f && y + 0.25f > 4.0f;
+        // The box has the polygon skin: it overlaps from polygonRadius outside its faces.
+        inside = y - 0.25f < 6.0f + polygonRadius && y + 0.25f > 4.0f - polygonRadius;
         EXPECT_EQ(listener.begins - listener.ends, inside ? 1 : 0) << "step " << i << " y " << y;
     }
     EXPECT_EQ(listener.begins, 1);

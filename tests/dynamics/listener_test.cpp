@@ -34,6 +34,13 @@ class RecordingListener : public ContactListener {
         ++unmatchedEnds;
     }
     void PreSolve(Contact* c, const Manifold* oldManifold) override {
+        // PreSolve is also called for a contact about to touch (the solver's speculative points): its manifold is
+        // empty then, and Table 8.2's story is that of the touching manifolds.
+        if (!c->IsTouching()) {
+            EXPECT_EQ(c->GetManifold()->pointCount, 0);
+            ++aboutToTouch;
+            return;
+        }
         PreSolveRecord r;
         r.step = step;
         r.pointCount = c->GetManifold()->pointCount;
@@ -49,6 +56,7 @@ class RecordingListener : public ContactListener {
     }
 
     int32_t step = 0;
+    int32_t aboutToTouch = 0;
     int32_t begins = 0, ends = 0, unmatchedEnds = 0, maxOpen = 0, postSolves = 0, negativeImpulses = 0;
     float maxNormalImpulse = 0.0f;
     std::vector<Contact*> touching;

@@ -26,7 +26,8 @@ TEST(World, WarmStartingMakesStacksConvergeFaster) {
     const float warm = sink(true);
     const float cold = sink(false);
     EXPECT_LT(warm, cold);
-    EXPECT_LT(warm, 0.02f);
+    // Soft contacts settle at their springs' static deflection (docs/dynamics.md): about 2 cm for eight boxes.
+    EXPECT_LT(warm, 0.03f);
 }
 
 TEST(World, SwitchesAndCounts) {

@@ -98,25 +98,28 @@ int32_t ClipSegmentToLine(ClipVertex vOut[2], const ClipVertex vIn[2], const Vec
 bool TestOverlap(const Shape* shapeA, int32_t indexA, const Shape* shapeB, int32_t indexB, const Transform& xfA,
                  const Transform& xfB);
 
+// The shape-pair manifolds. Each keeps the points whose separation is at most `margin` (m): 0 gives the
+// touching points only (the book's manifolds); the solver passes a positive margin for speculative points.
+
 /// Two circles.
 void CollideCircles(Manifold* manifold, const CircleShape* circleA, const Transform& xfA, const CircleShape* circleB,
-                    const Transform& xfB);
+                    const Transform& xfB, float margin = 0.0f);
 
 /// A polygon (A) and a circle (B).
 void CollidePolygonAndCircle(Manifold* manifold, const PolygonShape* polygonA, const Transform& xfA,
-                             const CircleShape* circleB, const Transform& xfB);
+                             const CircleShape* circleB, const Transform& xfB, float margin = 0.0f);
 
 /// Two polygons: separating axes with the skin, reference face, incident edge, clipping (Section 8.1).
 void CollidePolygons(Manifold* manifold, const PolygonShape* polygonA, const Transform& xfA,
-                     const PolygonShape* polygonB, const Transform& xfB);
+                     const PolygonShape* polygonB, const Transform& xfB, float margin = 0.0f);
 
 /// An edge (A) and a circle (B); the ghost vertices remove contacts a neighbouring edge owns.
 void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA, const CircleShape* circleB,
-                          const Transform& xfB);
+                          const Transform& xfB, float margin = 0.0f);
 
 /// An edge (A) and a polygon (B); the ghost vertices keep normals out of the joints between edges so that
 /// a box sliding across them does not catch (Figure 6.7).
 void CollideEdgeAndPolygon(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA,
-                           const PolygonShape* polygonB, const Transform& xfB);
+                           const PolygonShape* polygonB, const Transform& xfB, float margin = 0.0f);
 
 } // namespace tumble

@@ -78,7 +78,7 @@ class Contact {
 
     /// Computes the manifold for the current transforms of both bodies (the shape-pair function).
     void Evaluate(Manifold* manifold, const Transform& xfA, const Transform& xfB) const {
-        m_evaluate(manifold, this, xfA, xfB);
+        m_evaluate(manifold, this, xfA, xfB, 0.0f);
     }
 
   private:
@@ -91,7 +91,7 @@ class Contact {
 
     /// The narrow-phase function of one shape pair (a table entry, so no virtual call per contact).
     using EvaluateFunction = void (*)(Manifold* manifold, const Contact* contact, const Transform& xfA,
-                                      const Transform& xfB);
+                                      const Transform& xfB, float margin);
 
     enum Flags : uint32_t {
         e_islandFlag = 0x0001,   // already in an island this step
@@ -112,9 +112,9 @@ class Contact {
     Contact() = default;
     ~Contact() = default;
 
-    /// Updates the manifold and the touching flag, matching the impulses of persisting points (warm starting)
-    /// and telling the listener of Begin/End/PreSolve.
-    void Update(ContactListener* listener);
+    /// Updates the manifolds and the touching flag, matching the impulses of persisting points (warm starting)
+    /// and telling the listener of Begin/End/PreSolve. speculativeTime (s) scales the speculative margin.
+    void Update(ContactListener* listener, float speculativeTime);
 
     uint32_t m_flags = 0;
     Contact* m_prev = nullptr;
@@ -126,7 +126,8 @@ class Contact {
     int32_t m_indexA = 0;
     int32_t m_indexB = 0;
     EvaluateFunction m_evaluate = nullptr;
-    Manifold m_manifold{};
+    Manifold m_manifold{};       // the touching points: what the program sees
+    Manifold m_solverManifold{}; // the touching and the speculative points: what the solver sees
     int32_t m_toiCount = 0;
     float m_toi = 1.0f;
     uint64_t m_pairKey = 0;      // PairSet::Key of its two proxies, for the contact manager's pair set

@@ -41,6 +41,8 @@ class ContactManager {
     ContactFilter* m_defaultFilter = nullptr;
     /// May be null.
     ContactListener* m_contactListener = nullptr;
+    /// The step time the speculative margin is scaled by (s); set by World::Step before Collide.
+    float m_speculativeTime = 0.0f;
     /// The world's allocator, for contacts.
     BlockAllocator* m_allocator = nullptr;
     /// The proxy pairs that have a contact.

@@ -24,6 +24,9 @@ inline constexpr float aabbMultiplier = 2.0f;
 inline constexpr float linearSlop = 0.005f;
 /// The angular tolerance (rad).
 inline constexpr float angularSlop = 2.0f / 180.0f * pi;
+/// The solver keeps contact points this far apart (m), plus the distance the bodies can close in a step
+/// (speculative points: the bodies are met where they arrive).
+inline constexpr float speculativeDistance = 4.0f * linearSlop;
 /// The skin around polygons (m): contacts are created before shapes actually touch.
 inline constexpr float polygonRadius = 2.0f * linearSlop;
 /// The most sub-steps in continuous collision for one body per step.

@@ -7,11 +7,11 @@
 namespace tumble {
 
 void CollideCircles(Manifold* manifold, const CircleShape* circleA, const Transform& xfA, const CircleShape* circleB,
-                    const Transform& xfB) {
+                    const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     const Vec2 pA = Mul(xfA, circleA->m_p);
     const Vec2 pB = Mul(xfB, circleB->m_p);
-    const float radius = circleA->m_radius + circleB->m_radius;
+    const float radius = circleA->m_radius + circleB->m_radius + margin;
     if (DistanceSquared(pA, pB) > radius * radius) return;
 
     manifold->type = Manifold::e_circles;
@@ -29,11 +29,11 @@ void CollideCircles(Manifold* manifold, const CircleShape* circleA, const Transf
 // centre is over a face (face contact) or beyond one of its vertices (vertex contact, a circles manifold in
 // all but name: faceA with the normal through the vertex).
 void CollidePolygonAndCircle(Manifold* manifold, const PolygonShape* polygonA, const Transform& xfA,
-                             const CircleShape* circleB, const Transform& xfB) {
+                             const CircleShape* circleB, const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     if (polygonA->m_count < 3) return; // a polygon whose Set failed has no geometry
     const Vec2 c = MulT(xfA, Mul(xfB, circleB->m_p));
-    const float radius = polygonA->m_radius + circleB->m_radius;
+    const float radius = polygonA->m_radius + circleB->m_radius + margin; // the cut-off, speculative margin included
     const int32_t count = polygonA->m_count;
     const Vec2* vertices = polygonA->m_vertices;
     const Vec2* normals = polygonA->m_normals;

@@ -16,7 +16,7 @@ namespace tumble {
 // The circle's centre relative to the segment picks a Voronoi region: vertex 1, vertex 2 or the face.
 // A vertex region that belongs to a neighbouring edge (per its ghost vertex) is left to that edge.
 void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA, const CircleShape* circleB,
-                          const Transform& xfB) {
+                          const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     const Vec2 Q = MulT(xfA, Mul(xfB, circleB->m_p));
     const Vec2 A = edgeA->m_vertex1;
@@ -24,7 +24,7 @@ void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Tran
     const Vec2 e = B - A;
     const float u = Dot(e, B - Q); // > 0 when Q is before B along e
     const float v = Dot(e, Q - A); // > 0 when Q is past A along e
-    const float radius = edgeA->m_radius + circleB->m_radius;
+    const float radius = edgeA->m_radius + circleB->m_radius + margin; // the cut-off, speculative margin included
 
     ContactFeature cf;
     cf.indexB = 0;
@@ -117,7 +117,7 @@ struct ReferenceFace {
 // produce; then a separating-axis test over the edge normal and the polygon's face normals, skipping
 // polygon normals outside the cone; then reference face, incident edge and clipping as for two polygons.
 void CollideEdgeAndPolygon(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA,
-                           const PolygonShape* polygonB, const Transform& xfB) {
+                           const PolygonShape* polygonB, const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     if (polygonB->m_count < 3) return; // a polygon whose Set failed has no geometry
     const Transform xf = MulT(xfA, xfB);
@@ -269,7 +269,7 @@ void CollideEdgeAndPolygon(Manifold* manifold, const EdgeShape* edgeA, const Tra
         polygon.vertices[i] = Mul(xf, polygonB->m_vertices[i]);
         polygon.normals[i] = Mul(xf.q, polygonB->m_normals[i]);
     }
-    const float radius = polygonB->m_radius + edgeA->m_radius;
+    const float radius = polygonB->m_radius + edgeA->m_radius + margin; // the cut-off, speculative margin included
 
     // The edge's axis.
     EPAxis edgeAxis;

@@ -77,18 +77,19 @@ void FindIncidentEdge(ClipVertex c[2], const PolygonShape* poly1, const Transfor
 } // namespace
 
 void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
-                     const Transform& xfB) {
+                     const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     if (polyA->m_count < 3 || polyB->m_count < 3) return; // a polygon whose Set failed has no geometry
     const float totalRadius = polyA->m_radius + polyB->m_radius;
 
     int32_t edgeA = 0;
-    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB, totalRadius);
-    if (separationA > totalRadius) return;
+    const float cutoff = totalRadius + margin; // points up to margin apart are kept (speculative)
+    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB, cutoff);
+    if (separationA > cutoff) return;
 
     int32_t edgeB = 0;
-    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA, totalRadius);
-    if (separationB > totalRadius) return;
+    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA, cutoff);
+    if (separationB > cutoff) return;
 
     // Prefer A's face unless B's is clearly better, so the reference face does not flicker between two
     // nearly equal choices (which would change the IDs and defeat warm starting).
@@ -151,7 +152,7 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
     int32_t pointCount = 0;
     for (int32_t i = 0; i < maxManifoldPoints; ++i) {
         const float separation = Dot(normal, clipPoints2[i].v) - frontOffset;
-        if (separation > totalRadius) continue;
+        if (separation > cutoff) continue;
         ManifoldPoint& cp = manifold->points[pointCount];
         cp.localPoint = MulT(xf2, clipPoints2[i].v);
         cp.normalImpulse = 0.0f;

@@ -19,39 +19,39 @@ namespace {
 
 // ---- The narrow-phase function of each shape pair (Section 8.1) ----
 
-void EvaluateCircles(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluateCircles(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     CollideCircles(m, static_cast<const CircleShape*>(c->GetFixtureA()->GetShape()), xfA,
-                   static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB);
+                   static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
-void EvaluatePolygonCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluatePolygonCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     CollidePolygonAndCircle(m, static_cast<const PolygonShape*>(c->GetFixtureA()->GetShape()), xfA,
-                            static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB);
+                            static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
-void EvaluatePolygons(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluatePolygons(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     CollidePolygons(m, static_cast<const PolygonShape*>(c->GetFixtureA()->GetShape()), xfA,
-                    static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB);
+                    static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
-void EvaluateEdgeCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluateEdgeCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     CollideEdgeAndCircle(m, static_cast<const EdgeShape*>(c->GetFixtureA()->GetShape()), xfA,
-                         static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB);
+                         static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
-void EvaluateEdgePolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluateEdgePolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     CollideEdgeAndPolygon(m, static_cast<const EdgeShape*>(c->GetFixtureA()->GetShape()), xfA,
-                          static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB);
+                          static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
 // A chain's child is an edge with its neighbours as ghost vertices (Section 6.4.4).
-void EvaluateChainCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluateChainCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     EdgeShape edge;
     static_cast<const ChainShape*>(c->GetFixtureA()->GetShape())->GetChildEdge(&edge, c->GetChildIndexA());
-    CollideEdgeAndCircle(m, &edge, xfA, static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB);
+    CollideEdgeAndCircle(m, &edge, xfA, static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
-void EvaluateChainPolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB) {
+void EvaluateChainPolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
     EdgeShape edge;
     static_cast<const ChainShape*>(c->GetFixtureA()->GetShape())->GetChildEdge(&edge, c->GetChildIndexA());
-    CollideEdgeAndPolygon(m, &edge, xfA, static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB);
+    CollideEdgeAndPolygon(m, &edge, xfA, static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
 }
 
-using EvaluateFn = void (*)(Manifold*, const Contact*, const Transform&, const Transform&);
+using EvaluateFn = void (*)(Manifold*, const Contact*, const Transform&, const Transform&, float);
 
 struct PairEntry {
     EvaluateFn evaluate;
@@ -126,7 +126,7 @@ void Contact::Destroy(Contact* contact, BlockAllocator* allocator) {
     allocator->Free(contact, static_cast<int32_t>(sizeof(Contact)));
 }
 
-void Contact::Update(ContactListener* listener) {
+void Contact::Update(ContactListener* listener, float speculativeTime) {
     const Manifold oldManifold = m_manifold;
 
     // Re-enable every step: PreSolve may disable it for this step only.
@@ -144,16 +144,24 @@ void Contact::Update(ContactListener* listener) {
         // Sensors only detect overlap: no manifold, no response.
         touching = TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB);
         m_manifold.pointCount = 0;
+        m_solverManifold.pointCount = 0;
     } else {
-        Evaluate(&m_manifold, xfA, xfB);
-        touching = m_manifold.pointCount > 0;
+        // The solver's manifold keeps points up to a margin apart (speculative points, spec/solver.md): the
+        // fixed speculative distance plus as far as the bodies can close in a step, so that a fast body is met
+        // where it arrives instead of being found deep inside at the next step.
+        const float speed = (bodyB->m_linearVelocity - bodyA->m_linearVelocity).Length() +
+                            Abs(bodyA->m_angularVelocity) * bodyA->m_maxExtent +
+                            Abs(bodyB->m_angularVelocity) * bodyB->m_maxExtent;
+        const float margin = speculativeDistance + speculativeTime * speed;
+        const Manifold oldSolver = m_solverManifold;
+        m_evaluate(&m_solverManifold, this, xfA, xfB, margin);
         // Carry over the impulses of points that persist (same contact ID), for warm starting.
-        for (int32_t i = 0; i < m_manifold.pointCount; ++i) {
-            ManifoldPoint& mp2 = m_manifold.points[i];
+        for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
+            ManifoldPoint& mp2 = m_solverManifold.points[i];
             mp2.normalImpulse = 0.0f;
             mp2.tangentImpulse = 0.0f;
-            for (int32_t j = 0; j < oldManifold.pointCount; ++j) {
-                const ManifoldPoint& mp1 = oldManifold.points[j];
+            for (int32_t j = 0; j < oldSolver.pointCount; ++j) {
+                const ManifoldPoint& mp1 = oldSolver.points[j];
                 if (mp1.id.key == mp2.id.key) {
                     mp2.normalImpulse = mp1.normalImpulse;
                     mp2.tangentImpulse = mp1.tangentImpulse;
@@ -161,6 +169,19 @@ void Contact::Update(ContactListener* listener) {
                 }
             }
         }
+        // What the program sees (GetManifold, PreSolve, IsTouching) are the points of shapes that touch.
+        m_manifold = m_solverManifold;
+        m_manifold.pointCount = 0;
+        if (m_solverManifold.pointCount > 0) {
+            WorldManifold wm;
+            wm.Initialize(&m_solverManifold, xfA, m_fixtureA->GetShape()->m_radius, xfB,
+                          m_fixtureB->GetShape()->m_radius);
+            for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
+                if (wm.separations[i] > 0.0f) continue;
+                m_manifold.points[m_manifold.pointCount++] = m_solverManifold.points[i];
+            }
+        }
+        touching = m_manifold.pointCount > 0;
         if (touching != wasTouching) {
             bodyA->SetAwake(true);
             bodyB->SetAwake(true);
@@ -179,7 +200,9 @@ void Contact::Update(ContactListener* listener) {
     if (listener != nullptr) {
         if (!wasTouching && touching) listener->BeginContact(this);
         if (wasTouching && !touching) listener->EndContact(this);
-        if (!sensor && touching) listener->PreSolve(this, &oldManifold);
+        // Also for a contact about to touch (speculative points only): disabling it lets the bodies pass, as a
+        // one-way platform needs. Its manifold is empty then: the program sees touching points only.
+        if (!sensor && (touching || m_solverManifold.pointCount > 0)) listener->PreSolve(this, &oldManifold);
     }
 }
 

@@ -88,7 +88,7 @@ void ContactManager::Collide() {
             continue;
         }
 
-        c->Update(m_contactListener);
+        c->Update(m_contactListener, m_speculativeTime);
         c = c->GetNext();
     }
 }

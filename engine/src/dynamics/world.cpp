@@ -319,6 +319,7 @@ void World::Step(float timeStep, int32_t subStepCount) {
     m_locked = true;
 
     // The narrow phase: update the contacts.
+    m_contactManager.m_speculativeTime = timeStep;
     m_contactManager.Collide();
     m_profile.collide = lap.Lap();
     stepTime += m_profile.collide;

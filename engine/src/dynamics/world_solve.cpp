@@ -65,6 +65,7 @@ WorldSolver::ContactBodies WorldSolver::BodiesOf(const Contact* contact) {
     const Body* bA = fA->m_body;
     const Body* bB = fB->m_body;
     ContactBodies cb;
+    cb.manifold = &contact->m_solverManifold;
     cb.xfA = bA->m_xf;
     cb.xfB = bB->m_xf;
     cb.radiusA = fA->m_shape->m_radius;
@@ -123,10 +124,12 @@ void WorldSolver::BuildIslands(World* world) {
             for (ContactEdge* ce = b->m_contactList; ce != nullptr; ce = ce->next) {
                 Contact* contact = ce->contact;
                 if ((contact->m_flags & Contact::e_islandFlag) != 0) continue;
-                if (!contact->IsEnabled() || !contact->IsTouching()) continue;
+                // Speculative points are solved too, but only touching contacts join islands (and wake).
+                if (!contact->IsEnabled() || contact->m_solverManifold.pointCount == 0) continue;
                 if ((contact->m_flags & Contact::e_sensorFlag) != 0) continue;
                 s.contacts.push_back(contact);
                 contact->m_flags |= Contact::e_islandFlag;
+                if (!contact->IsTouching()) continue;
                 Body* other = ce->other;
                 if ((other->m_flags & Body::e_islandFlag) != 0 || other->GetType() == staticBody) continue;
                 s.stack.push_back(other);
@@ -247,14 +250,14 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
 void WorldSolver::IntegrateVelocities(StepContext* context) {
     const float maxSpeed = context->maxLinearSpeed;
     const float maxSpeedSquared = maxSpeed * maxSpeed;
-    const float maxW = maxRotationPerSubstep * context->inv_h;
+    // The book's caps per step (maxTranslation, maxRotation), and a quarter turn per substep.
+    const float maxW = Min(maxRotationPerSubstep * context->inv_h, maxRotation * context->inv_dt);
     for (int32_t i = 0; i < context->bodyCount; ++i) {
         BodyState& state = context->states[i];
         if ((state.flags & e_stateDynamic) == 0) continue; // kinematic bodies keep their velocity
         const BodySim& sim = context->sims[i];
         Vec2 v = sim.linearDampingFactor * (state.v + sim.deltaV);
         float w = sim.angularDampingFactor * (state.w + sim.deltaW);
-        // Caps for numerical safety (the book's maxTranslation per step, a quarter turn per substep).
         if (Dot(v, v) > maxSpeedSquared) v *= maxSpeed / v.Length();
         if (w * w > maxW * maxW) w = w > 0.0f ? maxW : -maxW;
         state.v = v;
@@ -346,11 +349,21 @@ void WorldSolver::StoreImpulses(World* world, StepContext* context) {
         UnpackColours(s, s.wide);
     const std::size_t count = s.contacts.size();
     for (std::size_t i = 0; i < count; ++i) {
-        Manifold& manifold = s.contacts[i]->m_manifold;
+        Contact* contact = s.contacts[i];
+        Manifold& manifold = contact->m_solverManifold;
         const ContactConstraint& cc = s.constraints[i];
         for (int32_t j = 0; j < manifold.pointCount; ++j) {
             manifold.points[j].normalImpulse = cc.points[j].normalImpulse;
             manifold.points[j].tangentImpulse = cc.points[j].tangentImpulse;
+        }
+        // The program's manifold holds the touching subset, in the same order.
+        Manifold& touching = contact->m_manifold;
+        for (int32_t k = 0, j = 0; k < touching.pointCount; ++k) {
+            while (j < manifold.pointCount && manifold.points[j].id.key != touching.points[k].id.key)
+                ++j;
+            if (j == manifold.pointCount) break;
+            touching.points[k].normalImpulse = manifold.points[j].normalImpulse;
+            touching.points[k].tangentImpulse = manifold.points[j].tangentImpulse;
         }
     }
 }
@@ -400,14 +413,22 @@ void WorldSolver::ReportPostSolve(World* world, const StepContext& context) {
     WorldScratch& s = *world->m_scratch;
     const std::size_t count = s.contacts.size();
     for (std::size_t i = 0; i < count; ++i) {
+        Contact* contact = s.contacts[i];
+        if (!contact->IsTouching()) continue; // speculative only: the program never saw it begin
         const ContactConstraint& cc = s.constraints[i];
+        const Manifold& all = contact->m_solverManifold;
+        const Manifold& touching = contact->m_manifold;
+        // The impulses of the touching points, over the whole step.
         ContactImpulse impulse;
-        impulse.count = cc.pointCount;
-        for (int32_t j = 0; j < cc.pointCount; ++j) {
-            impulse.normalImpulses[j] = cc.points[j].totalNormalImpulse;
-            impulse.tangentImpulses[j] = cc.points[j].totalTangentImpulse;
+        impulse.count = touching.pointCount;
+        for (int32_t k = 0, j = 0; k < touching.pointCount; ++k) {
+            while (j < all.pointCount && all.points[j].id.key != touching.points[k].id.key)
+                ++j;
+            const bool found = j < all.pointCount;
+            impulse.normalImpulses[k] = found ? cc.points[j].totalNormalImpulse : 0.0f;
+            impulse.tangentImpulses[k] = found ? cc.points[j].totalTangentImpulse : 0.0f;
         }
-        listener->PostSolve(s.contacts[i], &impulse);
+        listener->PostSolve(contact, &impulse);
     }
 }
 

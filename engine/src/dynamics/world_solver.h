@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "../solver/step_context.h"
+#include "tumble/collision.h"
 #include "tumble/math.h"
 #include "world_scratch.h"
 
@@ -19,6 +20,7 @@ struct Profile;
 struct WorldSolver {
     /// What the contact solver reads of a contact's bodies.
     struct ContactBodies {
+        const Manifold* manifold; // the solver's: touching and speculative points
         Transform xfA, xfB;
         float radiusA, radiusB;
         Vec2 centerA, centerB;

@@ -11,7 +11,7 @@ namespace tumble {
 void PrepareContactConstraint(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB,
                               ContactConstraint* cc) {
     const WorldSolver::ContactBodies bodies = WorldSolver::BodiesOf(contact);
-    const Manifold& manifold = *contact->GetManifold();
+    const Manifold& manifold = *bodies.manifold;
     WorldManifold wm;
     wm.Initialize(&manifold, bodies.xfA, bodies.radiusA, bodies.xfB, bodies.radiusB);
 
@@ -129,6 +129,9 @@ void SolveContacts(StepContext* context, ContactConstraint* constraints, const i
             }
             const Vec2 rA = cp.anchorA, rB = cp.anchorB;
             const float vn = Dot(vB + Cross(wB, rB) - vA - Cross(wA, rA), normal);
+            // Restitution answers the fastest approach of the step, which may come in a later substep than the
+            // first (a ball that lands mid-step).
+            if (useBias) cp.relativeVelocity = Min(cp.relativeVelocity, vn);
             float impulse = -cp.normalMass * massScale * (vn + bias) - impulseScale * cp.normalImpulse;
             const float newImpulse = Max(cp.normalImpulse + impulse, 0.0f);
             impulse = newImpulse - cp.normalImpulse;

@@ -260,6 +260,7 @@ void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts,
             const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
             const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
             const W vn = dvx * nx + dvy * ny;
+            if (useBias) p.relativeVelocity = Min(p.relativeVelocity, vn);
             W impulse = zero - p.normalMass * massScale * (vn + bias) - impulseScale * p.normalImpulse;
             const W newImpulse = Max(p.normalImpulse + impulse, zero);
             impulse = newImpulse - p.normalImpulse;
