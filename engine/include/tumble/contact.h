@@ -123,11 +123,16 @@ class Contact {
     ContactEdge m_nodeB;
     Fixture* m_fixtureA = nullptr;
     Fixture* m_fixtureB = nullptr;
+    Body* m_bodyA = nullptr; // the fixtures' bodies and shape radii, kept here for the solver (fewer pointer hops)
+    Body* m_bodyB = nullptr;
+    float m_radiusA = 0.0f;
+    float m_radiusB = 0.0f;
     int32_t m_indexA = 0;
     int32_t m_indexB = 0;
     EvaluateFunction m_evaluate = nullptr;
     Manifold m_manifold{};       // the touching points: what the program sees
     Manifold m_solverManifold{}; // the touching and the speculative points: what the solver sees
+    WorldManifold m_worldManifold; // m_solverManifold in world space at this step's transforms, for the solver
     int32_t m_toiCount = 0;
     float m_toi = 1.0f;
     uint64_t m_pairKey = 0;      // PairSet::Key of its two proxies, for the contact manager's pair set

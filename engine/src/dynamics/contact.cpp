@@ -107,6 +107,10 @@ Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, i
     if (fixtureA->IsSensor() || fixtureB->IsSensor()) c->m_flags |= e_sensorFlag;
     c->m_fixtureA = fixtureA;
     c->m_fixtureB = fixtureB;
+    c->m_bodyA = fixtureA->GetBody();
+    c->m_bodyB = fixtureB->GetBody();
+    c->m_radiusA = fixtureA->GetShape()->m_radius;
+    c->m_radiusB = fixtureB->GetShape()->m_radius;
     c->m_indexA = indexA;
     c->m_indexB = indexB;
     c->m_evaluate = entry.evaluate;
@@ -173,7 +177,7 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
         m_manifold = m_solverManifold;
         m_manifold.pointCount = 0;
         if (m_solverManifold.pointCount > 0) {
-            WorldManifold wm;
+            WorldManifold& wm = m_worldManifold; // kept for the solver: the transforms do not change before it
             wm.Initialize(&m_solverManifold, xfA, m_fixtureA->GetShape()->m_radius, xfB,
                           m_fixtureB->GetShape()->m_radius);
             for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {

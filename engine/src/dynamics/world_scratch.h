@@ -3,6 +3,7 @@
 // from the heap.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct WorldScratch {
     std::vector<BodySim> sims;                  // parallel to bodies
     std::vector<Contact*> contacts;             // touching, enabled, non-sensor contacts of the awake set
     std::vector<ContactConstraint> constraints; // parallel to contacts
+    std::vector<std::array<int32_t, 2>> contactIndices; // parallel to contacts: the bodies' solver indices
     std::vector<Joint*> joints;                 // joints of the awake set
     std::vector<IslandRange> islands;
     std::vector<Body*> stack; // the depth-first search of the island builder

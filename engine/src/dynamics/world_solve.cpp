@@ -4,7 +4,9 @@
 // solves with bias, integrates positions and relaxes. Restitution and the impulses for warm starting follow,
 // then the bodies are finalised, islands that rest fall asleep, fast bodies get continuous collision and the
 // broad-phase learns where everything went.
+#include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "../joints/joint_solver.h"
 #include "tumble/contact.h"
@@ -59,23 +61,26 @@ SolverBodyRef WorldSolver::SolverBodyRefOf(const Body* body) {
     return ref;
 }
 
-WorldSolver::ContactBodies WorldSolver::BodiesOf(const Contact* contact) {
-    const Fixture* fA = contact->m_fixtureA;
-    const Fixture* fB = contact->m_fixtureB;
-    const Body* bA = fA->m_body;
-    const Body* bB = fB->m_body;
+WorldSolver::ContactBodies WorldSolver::BodiesOf(const Contact* contact, const StepContext& context, int32_t indexA,
+                                                 int32_t indexB) {
     ContactBodies cb;
     cb.manifold = &contact->m_solverManifold;
-    cb.xfA = bA->m_xf;
-    cb.xfB = bB->m_xf;
-    cb.radiusA = fA->m_shape->m_radius;
-    cb.radiusB = fB->m_shape->m_radius;
-    cb.centerA = bA->m_sweep.c;
-    cb.centerB = bB->m_sweep.c;
-    cb.invMassA = bA->m_type == dynamicBody ? bA->m_invMass : 0.0f;
-    cb.invIA = bA->m_type == dynamicBody ? bA->m_invI : 0.0f;
-    cb.invMassB = bB->m_type == dynamicBody ? bB->m_invMass : 0.0f;
-    cb.invIB = bB->m_type == dynamicBody ? bB->m_invI : 0.0f;
+    cb.worldManifold = &contact->m_worldManifold;
+    // Awake bodies from the step's arrays; the others (static, asleep) are immovable here.
+    const auto side = [&context](const Body* b, int32_t index, Vec2* center, float* invMass, float* invI) {
+        if (index >= 0) {
+            const BodySim& sim = context.sims[index];
+            *center = sim.center0;
+            *invMass = sim.invMass;
+            *invI = sim.invI;
+        } else {
+            *center = b->m_sweep.c;
+            *invMass = 0.0f;
+            *invI = 0.0f;
+        }
+    };
+    side(contact->m_bodyA, indexA, &cb.centerA, &cb.invMassA, &cb.invIA);
+    side(contact->m_bodyB, indexB, &cb.centerB, &cb.invMassB, &cb.invIB);
     return cb;
 }
 
@@ -209,35 +214,48 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
     for (Joint* joint : s.joints)
         PrepareJoint(joint, context);
 
+    // Colour first (only the solver indices are needed), then prepare each contact straight into its lane.
     const int32_t contactCount = static_cast<int32_t>(s.contacts.size());
     s.constraints.resize(s.contacts.size());
+    s.contactIndices.resize(s.contacts.size());
     s.graph.Reset(context->bodyCount);
     for (int32_t i = 0; i < contactCount; ++i) {
         const Contact* c = s.contacts[static_cast<std::size_t>(i)];
-        const int32_t indexA = c->m_fixtureA->m_body->m_islandIndex;
-        const int32_t indexB = c->m_fixtureB->m_body->m_islandIndex;
-        PrepareContactConstraint(c, *context, indexA, indexB, &s.constraints[static_cast<std::size_t>(i)]);
+        const int32_t indexA = c->m_bodyA->m_islandIndex;
+        const int32_t indexB = c->m_bodyB->m_islandIndex;
+        s.contactIndices[static_cast<std::size_t>(i)] = {indexA, indexB};
         const bool dynamicA = indexA >= 0 && (context->states[indexA].flags & e_stateDynamic) != 0;
         const bool dynamicB = indexB >= 0 && (context->states[indexB].flags & e_stateDynamic) != 0;
         s.graph.Add(i, indexA, dynamicA, indexB, dynamicB);
     }
+    const auto prepare = [&s, context](int32_t i, ContactConstraint* cc) {
+        const std::array<int32_t, 2>& indices = s.contactIndices[static_cast<std::size_t>(i)];
+        PrepareContactConstraint(s.contacts[static_cast<std::size_t>(i)], *context, indices[0], indices[1], cc);
+    };
+    for (const int32_t i : s.graph.Overflow())
+        prepare(i, &s.constraints[static_cast<std::size_t>(i)]);
 
-    // Pack each colour into lanes.
-    const auto pack = [&s](auto* wide) {
+    const auto pack = [&s, &prepare](auto* wide) {
         using Wide = typename std::remove_reference_t<decltype(*wide)>::value_type;
         using Solver = WideContactSolver<decltype(Wide::invMassA)>;
+        constexpr int32_t width = decltype(Wide::invMassA)::width;
         int32_t total = 0;
         for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
             total += Solver::WideCount(static_cast<int32_t>(s.graph.Colour(c).size()));
         Reserve(wide, static_cast<std::size_t>(total));
         wide->resize(static_cast<std::size_t>(total));
+        Solver::Clear(wide->data(), total);
         int32_t begin = 0;
         for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
             const std::vector<int32_t>& order = s.graph.Colour(c);
             const int32_t count = static_cast<int32_t>(order.size());
             s.colours[c].begin = begin;
             s.colours[c].count = Solver::WideCount(count);
-            Solver::Pack(s.constraints.data(), order.data(), count, wide->data() + begin);
+            for (int32_t k = 0; k < count; ++k) {
+                ContactConstraint cc;
+                prepare(order[static_cast<std::size_t>(k)], &cc);
+                Solver::WriteLane(cc, k % width, wide->data() + begin + k / width);
+            }
             begin += s.colours[c].count;
         }
     };
@@ -358,6 +376,13 @@ void WorldSolver::StoreImpulses(World* world, StepContext* context) {
         }
         // The program's manifold holds the touching subset, in the same order.
         Manifold& touching = contact->m_manifold;
+        if (touching.pointCount == manifold.pointCount) {
+            for (int32_t j = 0; j < manifold.pointCount; ++j) {
+                touching.points[j].normalImpulse = manifold.points[j].normalImpulse;
+                touching.points[j].tangentImpulse = manifold.points[j].tangentImpulse;
+            }
+            continue;
+        }
         for (int32_t k = 0, j = 0; k < touching.pointCount; ++k) {
             while (j < manifold.pointCount && manifold.points[j].id.key != touching.points[k].id.key)
                 ++j;

@@ -20,13 +20,12 @@ struct Profile;
 struct WorldSolver {
     /// What the contact solver reads of a contact's bodies.
     struct ContactBodies {
-        const Manifold* manifold; // the solver's: touching and speculative points
-        Transform xfA, xfB;
-        float radiusA, radiusB;
+        const Manifold* manifold;           // the solver's: touching and speculative points
+        const WorldManifold* worldManifold; // the same in world space, computed by the narrow phase
         Vec2 centerA, centerB;
         float invMassA, invIA, invMassB, invIB;
     };
-    static ContactBodies BodiesOf(const Contact* contact);
+    static ContactBodies BodiesOf(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB);
     static SolverBodyRef SolverBodyRefOf(const Body* body);
 
     /// The awake set: islands of awake bodies connected by touching contacts and joints (depth-first search,

@@ -10,10 +10,9 @@ namespace tumble {
 
 void PrepareContactConstraint(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB,
                               ContactConstraint* cc) {
-    const WorldSolver::ContactBodies bodies = WorldSolver::BodiesOf(contact);
+    const WorldSolver::ContactBodies bodies = WorldSolver::BodiesOf(contact, context, indexA, indexB);
     const Manifold& manifold = *bodies.manifold;
-    WorldManifold wm;
-    wm.Initialize(&manifold, bodies.xfA, bodies.radiusA, bodies.xfB, bodies.radiusB);
+    const WorldManifold& wm = *bodies.worldManifold;
 
     cc->indexA = indexA;
     cc->indexB = indexB;

@@ -2,6 +2,8 @@
 // (and of contact_constraint.h's comment), written once over a lane type W.
 #include "contact_solver_wide.h"
 
+#include <cstring>
+
 namespace tumble {
 
 namespace {
@@ -59,7 +61,7 @@ void Scatter(BodyState* states, const int32_t* indices, const WideBody<W>& b) {
 // SSE2: each BodyState is two quads (vx vy w flags | dpx dpy dqs dqc); a 4x4 transpose turns four bodies' quads
 // into one register per field.
 template <>
-WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* states, const int32_t* indices) {
+inline WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* states, const int32_t* indices) {
     const BodyState* s0 = LaneState<simd::FloatW4Sse>(states, indices[0]);
     const BodyState* s1 = LaneState<simd::FloatW4Sse>(states, indices[1]);
     const BodyState* s2 = LaneState<simd::FloatW4Sse>(states, indices[2]);
@@ -74,7 +76,7 @@ WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* states, con
 }
 
 template <>
-void Scatter<simd::FloatW4Sse>(BodyState* states, const int32_t* indices, const WideBody<simd::FloatW4Sse>& b) {
+inline void Scatter<simd::FloatW4Sse>(BodyState* states, const int32_t* indices, const WideBody<simd::FloatW4Sse>& b) {
     // The fourth row is overwritten with each body's own flags below, so it may start as anything.
     __m128 r0 = b.vx.v, r1 = b.vy.v, r2 = b.w.v, r3 = _mm_setzero_ps();
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
@@ -98,71 +100,60 @@ struct Lanes {
     alignas(32) float f[W::width];
 };
 
+/// Lane i of a wide float: every lane type stores its lanes in order, so the bytes say which.
+template <typename W>
+inline void SetLane(W* w, int lane, float value) {
+    std::memcpy(reinterpret_cast<unsigned char*>(w) + sizeof(float) * static_cast<std::size_t>(lane), &value,
+                sizeof(float));
+}
+
 } // namespace
 
 template <typename W>
-void WideContactSolver<W>::Pack(const ContactConstraint* constraints, const int32_t* order, int32_t count,
-                                WideContact<W>* out) {
-    constexpr int width = W::width;
-    const int32_t wideCount = WideCount(count);
+void WideContactSolver<W>::Clear(WideContact<W>* out, int32_t wideCount) {
     for (int32_t wi = 0; wi < wideCount; ++wi) {
         WideContact<W>& wc = out[wi];
-        // Field by field through lane arrays: empty lanes get zeros (no mass, no impulse).
-        Lanes<W> mA{}, iA{}, mB{}, iB{}, nx{}, ny{}, fr{}, ts{}, re{}, br{}, ms{}, is{};
-        Lanes<W> p[2][12]{};
-        bool anyRestitution = false;
-        for (int lane = 0; lane < width; ++lane) {
-            const int32_t k = wi * width + lane;
+        std::memset(static_cast<void*>(&wc), 0, sizeof(WideContact<W>));
+        for (int lane = 0; lane < W::width; ++lane) {
             wc.indexA[lane] = -1;
             wc.indexB[lane] = -1;
-            if (k >= count) continue;
-            const ContactConstraint& cc = constraints[order[k]];
-            wc.indexA[lane] = cc.indexA;
-            wc.indexB[lane] = cc.indexB;
-            mA.f[lane] = cc.invMassA;
-            iA.f[lane] = cc.invIA;
-            mB.f[lane] = cc.invMassB;
-            iB.f[lane] = cc.invIB;
-            nx.f[lane] = cc.normal.x;
-            ny.f[lane] = cc.normal.y;
-            fr.f[lane] = cc.friction;
-            ts.f[lane] = cc.tangentSpeed;
-            re.f[lane] = cc.restitution;
-            anyRestitution = anyRestitution || cc.restitution != 0.0f;
-            br.f[lane] = cc.softness.biasRate;
-            ms.f[lane] = cc.softness.massScale;
-            is.f[lane] = cc.softness.impulseScale;
-            for (int j = 0; j < 2; ++j) {
-                const ContactConstraintPoint& cp = cc.points[j];
-                const float values[12] = {cp.anchorA.x,        cp.anchorA.y,          cp.anchorB.x,
-                                          cp.anchorB.y,        cp.baseSeparation,     cp.relativeVelocity,
-                                          cp.normalImpulse,    cp.tangentImpulse,     cp.totalNormalImpulse,
-                                          cp.totalTangentImpulse, cp.normalMass,      cp.tangentMass};
-                for (int v = 0; v < 12; ++v)
-                    p[j][v].f[lane] = values[v];
-            }
         }
-        wc.invMassA = W::Load(mA.f);
-        wc.invIA = W::Load(iA.f);
-        wc.invMassB = W::Load(mB.f);
-        wc.invIB = W::Load(iB.f);
-        wc.normalX = W::Load(nx.f);
-        wc.normalY = W::Load(ny.f);
-        wc.friction = W::Load(fr.f);
-        wc.tangentSpeed = W::Load(ts.f);
-        wc.restitution = W::Load(re.f);
-        wc.biasRate = W::Load(br.f);
-        wc.massScale = W::Load(ms.f);
-        wc.impulseScale = W::Load(is.f);
-        wc.anyRestitution = anyRestitution;
-        for (int j = 0; j < 2; ++j) {
-            WidePoint<W>& wp = wc.points[j];
-            W* fields[12] = {&wp.anchorAx,       &wp.anchorAy,       &wp.anchorBx,           &wp.anchorBy,
-                             &wp.baseSeparation, &wp.relativeVelocity, &wp.normalImpulse,    &wp.tangentImpulse,
-                             &wp.totalNormalImpulse, &wp.totalTangentImpulse, &wp.normalMass, &wp.tangentMass};
-            for (int v = 0; v < 12; ++v)
-                *fields[v] = W::Load(p[j][v].f);
-        }
+    }
+}
+
+template <typename W>
+void WideContactSolver<W>::WriteLane(const ContactConstraint& cc, int lane, WideContact<W>* out) {
+    WideContact<W>& wc = *out;
+    wc.indexA[lane] = cc.indexA;
+    wc.indexB[lane] = cc.indexB;
+    SetLane(&wc.invMassA, lane, cc.invMassA);
+    SetLane(&wc.invIA, lane, cc.invIA);
+    SetLane(&wc.invMassB, lane, cc.invMassB);
+    SetLane(&wc.invIB, lane, cc.invIB);
+    SetLane(&wc.normalX, lane, cc.normal.x);
+    SetLane(&wc.normalY, lane, cc.normal.y);
+    SetLane(&wc.friction, lane, cc.friction);
+    SetLane(&wc.tangentSpeed, lane, cc.tangentSpeed);
+    SetLane(&wc.restitution, lane, cc.restitution);
+    wc.anyRestitution = wc.anyRestitution || cc.restitution != 0.0f;
+    SetLane(&wc.biasRate, lane, cc.softness.biasRate);
+    SetLane(&wc.massScale, lane, cc.softness.massScale);
+    SetLane(&wc.impulseScale, lane, cc.softness.impulseScale);
+    for (int j = 0; j < 2; ++j) {
+        const ContactConstraintPoint& cp = cc.points[j];
+        WidePoint<W>& wp = wc.points[j];
+        SetLane(&wp.anchorAx, lane, cp.anchorA.x);
+        SetLane(&wp.anchorAy, lane, cp.anchorA.y);
+        SetLane(&wp.anchorBx, lane, cp.anchorB.x);
+        SetLane(&wp.anchorBy, lane, cp.anchorB.y);
+        SetLane(&wp.baseSeparation, lane, cp.baseSeparation);
+        SetLane(&wp.relativeVelocity, lane, cp.relativeVelocity);
+        SetLane(&wp.normalImpulse, lane, cp.normalImpulse);
+        SetLane(&wp.tangentImpulse, lane, cp.tangentImpulse);
+        SetLane(&wp.totalNormalImpulse, lane, cp.totalNormalImpulse);
+        SetLane(&wp.totalTangentImpulse, lane, cp.totalTangentImpulse);
+        SetLane(&wp.normalMass, lane, cp.normalMass);
+        SetLane(&wp.tangentMass, lane, cp.tangentMass);
     }
 }
 

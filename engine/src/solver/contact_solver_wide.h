@@ -38,12 +38,15 @@ struct WideContact {
     bool anyRestitution; ///< some lane bounces: the restitution stage skips the others
 };
 
-/// The solver stages on packed lanes. Pack copies scalar constraints in (order[0, count) of constraints) and
-/// Unpack copies the impulses back, so that the step's other stages see one kind of constraint.
+/// The solver stages on packed lanes. WriteLane copies prepared constraints in, Unpack copies the impulses back
+/// (to constraints[order[0, count)]), so that the step's other stages see one kind of constraint.
 template <typename W>
 struct WideContactSolver {
     static int32_t WideCount(int32_t count) { return (count + W::width - 1) / W::width; }
-    static void Pack(const ContactConstraint* constraints, const int32_t* order, int32_t count, WideContact<W>* out);
+    /// Empties wideCount packed constraints (no body, no mass, no impulse), for WriteLane to fill.
+    static void Clear(WideContact<W>* out, int32_t wideCount);
+    /// Copies one prepared constraint into lane `lane` of a packed one.
+    static void WriteLane(const ContactConstraint& constraint, int lane, WideContact<W>* out);
     static void Unpack(const WideContact<W>* in, const int32_t* order, int32_t count, ContactConstraint* constraints);
     static void WarmStart(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
     static void Solve(StepContext* context, WideContact<W>* contacts, int32_t wideCount, bool useBias);
