@@ -52,28 +52,16 @@ class DistanceJoint : public Joint {
     float GetDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit DistanceJoint(const DistanceJointDef* def);
     static bool IsValidDef(const DistanceJointDef* def);
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
 
     Vec2 m_localAnchorA;
     Vec2 m_localAnchorB;
     float m_length;
     float m_frequencyHz;
     float m_dampingRatio;
-    float m_impulse = 0.0f; // accumulated along u (N s)
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_u, m_rA, m_rB;
-    float m_mass = 0.0f;
-    float m_gamma = 0.0f;
-    float m_bias = 0.0f;
+    float m_impulse = 0.0f; // along the rod, accumulated in the last substep (N s)
 };
 
 } // namespace tumble

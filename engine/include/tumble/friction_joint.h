@@ -41,25 +41,15 @@ class FrictionJoint : public Joint {
     float GetMaxTorque() const { return m_maxTorque; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit FrictionJoint(const FrictionJointDef* def);
     static bool IsValidDef(const FrictionJointDef* def);
 
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
     Vec2 m_localAnchorA, m_localAnchorB;
     float m_maxForce, m_maxTorque;
-    Vec2 m_linearImpulse;
-    float m_angularImpulse = 0.0f;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_rA, m_rB;
-    Mat22 m_linearMass;
-    float m_angularMass = 0.0f;
+    // Accumulated in the last substep.
+    Vec2 m_linearImpulse;          // (N s)
+    float m_angularImpulse = 0.0f; // (N m s)
 };
 
 } // namespace tumble

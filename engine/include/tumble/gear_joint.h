@@ -48,14 +48,10 @@ class GearJoint : public Joint {
     static GearJoint* FirstGearOf(Joint* joint);
 
   private:
-    friend struct JointMaker;
-    friend class RevoluteJoint;
-    friend class PrismaticJoint;
+    friend struct JointSolver;
     explicit GearJoint(const GearJointDef* def);
     ~GearJoint() override;
     static bool IsValidDef(const GearJointDef* def);
-    /// Called by a dying revolute or prismatic joint: every gear in its list forgets it.
-    static void DetachAll(GearJoint* head, const Joint* dying);
     /// One side of the gear: the coupled joint's anchors, reference angle and axis (prismatic) copied into the
     /// given members, this gear linked into the joint's gear list, and the joint's coordinate now returned (the
     /// angle or the translation of `body` relative to `ground`).
@@ -64,20 +60,6 @@ class GearJoint : public Joint {
                      Vec2* localAxis, GearJoint** nextGear);
     /// The next gear in joint's list after this one.
     GearJoint* NextGearOf(const Joint* joint) const { return joint == m_joint1 ? m_nextGear1 : m_nextGear2; }
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
-    /// The solver slot of a coupled joint's body A in this step, or -1 when it is static or not being solved (the
-    /// gear then sees it as fixed where it is).
-    static int32_t OuterSlot(const Joint* joint, const Body* body);
-    /// The solver state of body C (k = 0) or D (k = 1) in this step.
-    SolverBody* Outer(const SolverData& data, int k) {
-        const int32_t slot = k == 0 ? m_indexC : m_indexD;
-        return slot >= 0 ? &data.bodies[slot] : (k == 0 ? &m_fixedC : &m_fixedD);
-    }
 
     Joint* m_joint1;
     Joint* m_joint2;
@@ -93,15 +75,7 @@ class GearJoint : public Joint {
     float m_referenceAngleA, m_referenceAngleB;
     float m_constant;
     float m_ratio;
-    float m_impulse = 0.0f;
-
-    // Solver temporaries of the current step.
-    Vec2 m_lcA, m_lcB, m_lcC, m_lcD;
-    Vec2 m_JvAC, m_JvBD;
-    float m_JwA = 0.0f, m_JwB = 0.0f, m_JwC = 0.0f, m_JwD = 0.0f;
-    float m_mass = 0.0f;
-    int32_t m_indexC = -1, m_indexD = -1;
-    SolverBody m_fixedC, m_fixedD;
+    float m_impulse = 0.0f; // accumulated in the last substep
 };
 
 } // namespace tumble

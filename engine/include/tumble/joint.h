@@ -1,12 +1,12 @@
 // The joint base class (the book's Section 6.6). The joint types (distance, revolute, prismatic, ...) derive
-// from Joint and implement its solver hooks; the world, the island builder and the solver handle every joint
-// through this interface, on the same contiguous SolverBody array as the contacts.
+// from Joint for the user's side (anchors, reactions, setters). The solver's side is internal: each joint carries
+// an opaque pointer to its solver data, and the solver reaches the joint types through a switch over GetType()
+// (engine/src/joints/joint_solver.cpp), with no virtual hooks.
 #pragma once
 
 #include <cstdint>
 
 #include "tumble/math.h"
-#include "tumble/time_step.h"
 
 namespace tumble {
 
@@ -14,9 +14,9 @@ class BlockAllocator;
 class Body;
 class Draw;
 class Joint;
+struct JointSim;
 
-/// The joint types (Section 6.6). A fixed underlying type, so that custom joints (World::SetJointFactory) may use
-/// values of their own beyond e_motorJoint.
+/// The joint types (Section 6.6). World::CreateJoint refuses any other value.
 enum JointType : int32_t {
     e_unknownJoint,
     e_revoluteJoint,
@@ -89,21 +89,10 @@ class Joint {
   protected:
     friend class World;
     friend struct WorldSolver;
-    friend Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator);
+    friend struct JointSolver;
 
     explicit Joint(const JointDef* def);
     virtual ~Joint() = default;
-
-    // ---- Solver hooks: each works on data.bodies[m_indexA] and data.bodies[m_indexB]. ----
-    /// Computes the effective masses and biases for this step.
-    virtual void InitVelocityConstraints(const SolverData& data) = 0;
-    /// Applies the accumulated impulses of the previous step, scaled by data.step.dtRatio (warm starting);
-    /// called only when warm starting is on (otherwise the joint should zero them in InitVelocityConstraints).
-    virtual void WarmStart(const SolverData& data) = 0;
-    /// One sequential-impulse iteration of the velocity phase.
-    virtual void SolveVelocityConstraints(const SolverData& data) = 0;
-    /// One non-linear Gauss-Seidel iteration of the position phase; true when the error is within tolerance.
-    virtual bool SolvePositionConstraints(const SolverData& data) = 0;
 
     JointType m_type;
     Joint* m_prev = nullptr;
@@ -112,18 +101,13 @@ class Joint {
     JointEdge m_edgeB;
     Body* m_bodyA;
     Body* m_bodyB;
-    /// The bodies' slots in the solver arrays for the current island (set by the island builder).
-    int32_t m_indexA = -1;
-    int32_t m_indexB = -1;
     bool m_islandFlag = false;
     bool m_collideConnected;
     void* m_userData;
-    /// Bytes allocated for the derived object, so that the world can free it without knowing its type.
+    /// Bytes allocated for the joint and its solver data, so that the world can free it without knowing its type.
     int32_t m_allocationSize = 0;
+    /// The solver's data for this joint (internal: engine/src/joints/joint_sim.h), in the same block.
+    JointSim* m_sim = nullptr;
 };
-
-/// Creates the joint a definition describes, placement-new into allocator memory; nullptr (with an error) for a
-/// type not implemented. Implemented by the joints module; the world calls it from CreateJoint.
-Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator);
 
 } // namespace tumble

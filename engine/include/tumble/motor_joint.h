@@ -50,29 +50,17 @@ class MotorJoint : public Joint {
     float GetCorrectionFactor() const { return m_correctionFactor; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit MotorJoint(const MotorJointDef* def);
     static bool IsValidDef(const MotorJointDef* def);
 
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
     Vec2 m_linearOffset;
     float m_angularOffset;
-    Vec2 m_linearImpulse;
-    float m_angularImpulse = 0.0f;
+    // Accumulated in the last substep.
+    Vec2 m_linearImpulse;          // (N s)
+    float m_angularImpulse = 0.0f; // (N m s)
     float m_maxForce, m_maxTorque;
     float m_correctionFactor;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_rA, m_rB;
-    Vec2 m_linearError;
-    float m_angularError = 0.0f;
-    Mat22 m_linearMass;
-    float m_angularMass = 0.0f;
 };
 
 } // namespace tumble

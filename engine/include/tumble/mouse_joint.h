@@ -43,27 +43,15 @@ class MouseJoint : public Joint {
     void ShiftOrigin(const Vec2& newOrigin) override;
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit MouseJoint(const MouseJointDef* def);
     static bool IsValidDef(const MouseJointDef* def);
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
 
     Vec2 m_localAnchorB;
     Vec2 m_targetA;
     float m_frequencyHz, m_dampingRatio;
     float m_maxForce;
-    Vec2 m_impulse;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterB;
-    Vec2 m_rB;
-    Mat22 m_mass;
-    Vec2 m_C; // position error times the spring's bias factor (m/s)
-    float m_gamma = 0.0f;
+    Vec2 m_impulse; // accumulated in the last substep (N s)
 };
 
 } // namespace tumble

@@ -74,43 +74,30 @@ class PrismaticJoint : public Joint {
     void SetMaxMotorForce(float force);
     float GetMaxMotorForce() const { return m_maxMotorForce; }
     /// The motor force applied in the last step (N).
-    float GetMotorForce(float inv_dt) const { return inv_dt * m_motorImpulse; }
+    float GetMotorForce(float inv_dt) const;
 
   private:
-    friend struct JointMaker;
-    friend class GearJoint;
+    friend struct JointSolver;
     explicit PrismaticJoint(const PrismaticJointDef* def);
     ~PrismaticJoint() override;
     static bool IsValidDef(const PrismaticJointDef* def);
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
 
     Vec2 m_localAnchorA;
     Vec2 m_localAnchorB;
     Vec2 m_localXAxisA;
     Vec2 m_localYAxisA;
     float m_referenceAngle;
-    Vec3 m_impulse; // perpendicular (x), angle (y), limit (z), accumulated
-    float m_motorImpulse = 0.0f;
+    // Accumulated impulses of the last substep (the solver's warm start; reactions scale them to the step).
+    Vec2 m_impulse;              // perpendicular (x, N s) and angle (y, N m s) rows
+    float m_lowerImpulse = 0.0f; // lower limit, >= 0 (N s)
+    float m_upperImpulse = 0.0f; // upper limit, >= 0 (N s)
+    float m_motorImpulse = 0.0f; // (N s)
     float m_lowerTranslation, m_upperTranslation;
     float m_maxMotorForce;
     float m_motorSpeed;
     bool m_enableLimit;
     bool m_enableMotor;
-    int32_t m_limitState = 0; // joints::LimitState
     GearJoint* m_gears = nullptr;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_rA, m_rB;
-    Vec2 m_axis, m_perp;
-    float m_s1 = 0.0f, m_s2 = 0.0f; // perpendicular lever arms
-    float m_a1 = 0.0f, m_a2 = 0.0f; // axial lever arms
-    Mat33 m_K;
-    float m_motorMass = 0.0f;
 };
 
 } // namespace tumble

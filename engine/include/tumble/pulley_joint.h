@@ -62,26 +62,16 @@ class PulleyJoint : public Joint {
     void Draw(tumble::Draw* draw) const override;
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit PulleyJoint(const PulleyJointDef* def);
     static bool IsValidDef(const PulleyJointDef* def);
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
 
     Vec2 m_groundAnchorA, m_groundAnchorB;
     Vec2 m_localAnchorA, m_localAnchorB;
     float m_lengthA, m_lengthB;
     float m_ratio;
     float m_constant;
-    float m_impulse = 0.0f;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_uA, m_uB, m_rA, m_rB;
-    float m_mass = 0.0f;
+    float m_impulse = 0.0f; // rope tension impulse, accumulated in the last substep (N s)
 };
 
 } // namespace tumble

@@ -71,41 +71,29 @@ class RevoluteJoint : public Joint {
     void SetMaxMotorTorque(float torque);
     float GetMaxMotorTorque() const { return m_maxMotorTorque; }
     /// The motor torque applied in the last step (N m).
-    float GetMotorTorque(float inv_dt) const { return inv_dt * m_motorImpulse; }
+    float GetMotorTorque(float inv_dt) const;
 
   private:
-    friend struct JointMaker;
-    friend class GearJoint;
-    friend struct RevolutePins;
+    friend struct JointSolver;
     explicit RevoluteJoint(const RevoluteJointDef* def);
     ~RevoluteJoint() override;
     static bool IsValidDef(const RevoluteJointDef* def);
 
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
     Vec2 m_localAnchorA;
     Vec2 m_localAnchorB;
     float m_referenceAngle;
-    Vec3 m_impulse;              // point (x, y) and limit (z), accumulated (N s, N m s)
+    // Accumulated impulses of the last substep (the solver's warm start; reactions scale them to the step).
+    Vec2 m_linearImpulse;        // point rows (N s)
+    float m_lowerImpulse = 0.0f; // lower limit, >= 0 (N m s)
+    float m_upperImpulse = 0.0f; // upper limit, >= 0 (N m s)
     float m_motorImpulse = 0.0f; // (N m s)
     bool m_enableLimit;
     bool m_enableMotor;
     float m_lowerAngle, m_upperAngle;
     float m_motorSpeed;
     float m_maxMotorTorque;
-    int32_t m_limitState = 0; // joints::LimitState
     /// The gear joints that use this joint (GearJoint keeps the list; they are told when this joint dies).
     GearJoint* m_gears = nullptr;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_rA, m_rB;
-    Mat33 m_mass;             // K of the point and angle rows (inverted by Solve33/Solve22 when a limit is active)
-    Mat22 m_pointMassInverse; // inverse of K's point block: the usual case, no limit, solved without a division
-    float m_motorMass = 0.0f; // 1 / (iA + iB)
 };
 
 } // namespace tumble

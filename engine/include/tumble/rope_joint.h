@@ -41,25 +41,14 @@ class RopeJoint : public Joint {
     bool IsTaut() const { return m_taut; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit RopeJoint(const RopeJointDef* def);
     static bool IsValidDef(const RopeJointDef* def);
 
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
     Vec2 m_localAnchorA, m_localAnchorB;
     float m_maxLength;
-    float m_impulse = 0.0f;
-    bool m_taut = false;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_u, m_rA, m_rB;
-    float m_length = 0.0f;
-    float m_mass = 0.0f;
+    float m_impulse = 0.0f; // along pB - pA, <= 0 (a rope only pulls), accumulated in the last substep (N s)
+    bool m_taut = false;    // at the stop when the last step began
 };
 
 } // namespace tumble

@@ -1,5 +1,5 @@
-// The data one time step hands to the solver (Sections 6.5.4-6.5.5): the step's durations and iteration counts,
-// the per-step profile, and the contiguous body-state array that contacts and joints solve on.
+// The data of one time step (Sections 6.5.4-6.5.5): the step's durations and iteration counts, and the per-step
+// profile. The solver's own state (body states, constraints) is internal: engine/src/solver/.
 #pragma once
 
 #include <cstdint>
@@ -28,26 +28,6 @@ struct TimeStep {
     int32_t velocityIterations = 8;
     int32_t positionIterations = 3;
     bool warmStarting = true;
-};
-
-/// The hot state of one body in the solver: the contact and joint solvers read and write only these, in one
-/// contiguous array per step, never the Body objects (STYLE.md point 1). 32 bytes: two fit a cache line.
-/// Positions are of the centre of mass, as in the book's Section 6.5.4.
-struct SolverBody {
-    Vec2 v;               ///< linear velocity of the centre of mass (m/s)
-    float w = 0.0f;       ///< angular velocity (rad/s)
-    float invMass = 0.0f; ///< 1 / mass, 0 for static and kinematic bodies (1/kg)
-    Vec2 c;               ///< world position of the centre of mass (m)
-    float a = 0.0f;       ///< angle (rad)
-    float invI = 0.0f;    ///< 1 / rotational inertia about the centre of mass (1/(kg m^2))
-};
-static_assert(sizeof(SolverBody) == 32, "SolverBody is the solver's hot state: keep it at 32 bytes");
-
-/// What joints are given in their solver hooks: the step and the body states, indexed by the solver indices
-/// the island builder gave the joint's bodies (Joint::m_indexA, m_indexB).
-struct SolverData {
-    TimeStep step;
-    SolverBody* bodies = nullptr;
 };
 
 } // namespace tumble

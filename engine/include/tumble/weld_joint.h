@@ -43,25 +43,14 @@ class WeldJoint : public Joint {
     float GetDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit WeldJoint(const WeldJointDef* def);
     static bool IsValidDef(const WeldJointDef* def);
-
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
 
     Vec2 m_localAnchorA, m_localAnchorB;
     float m_referenceAngle;
     float m_frequencyHz, m_dampingRatio;
-    Vec3 m_impulse;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_rA, m_rB;
-    Mat33 m_mass; // the inverse of K (rigid), or the point block's inverse plus the soft angle row's mass
-    float m_gamma = 0.0f, m_bias = 0.0f;
+    Vec3 m_impulse; // point (x, y: N s) and angle (z: N m s), accumulated in the last substep
 };
 
 } // namespace tumble

@@ -59,7 +59,7 @@ class WheelJoint : public Joint {
     float GetMotorSpeed() const { return m_motorSpeed; }
     void SetMaxMotorTorque(float torque);
     float GetMaxMotorTorque() const { return m_maxMotorTorque; }
-    float GetMotorTorque(float inv_dt) const { return inv_dt * m_motorImpulse; }
+    float GetMotorTorque(float inv_dt) const;
 
     /// The suspension's frequency (Hz, 0 = rigid) and damping ratio; reject negative or non-finite values.
     void SetSpringFrequencyHz(float hz);
@@ -68,17 +68,13 @@ class WheelJoint : public Joint {
     float GetSpringDampingRatio() const { return m_dampingRatio; }
 
   private:
-    friend struct JointMaker;
+    friend struct JointSolver;
     explicit WheelJoint(const WheelJointDef* def);
     static bool IsValidDef(const WheelJointDef* def);
 
-    void InitVelocityConstraints(const SolverData& data) override;
-    void WarmStart(const SolverData& data) override;
-    void SolveVelocityConstraints(const SolverData& data) override;
-    bool SolvePositionConstraints(const SolverData& data) override;
-
     Vec2 m_localAnchorA, m_localAnchorB;
     Vec2 m_localXAxisA, m_localYAxisA;
+    // Accumulated impulses of the last substep (the solver's warm start; reactions scale them to the step).
     float m_impulse = 0.0f;       // line constraint (N s)
     float m_motorImpulse = 0.0f;  // (N m s)
     float m_springImpulse = 0.0f; // (N s)
@@ -86,13 +82,6 @@ class WheelJoint : public Joint {
     float m_motorSpeed;
     float m_frequencyHz, m_dampingRatio;
     bool m_enableMotor;
-
-    // Solver temporaries of the current step.
-    Vec2 m_localCenterA, m_localCenterB;
-    Vec2 m_ax, m_ay;
-    float m_sAx = 0.0f, m_sBx = 0.0f, m_sAy = 0.0f, m_sBy = 0.0f;
-    float m_mass = 0.0f, m_motorMass = 0.0f, m_springMass = 0.0f;
-    float m_bias = 0.0f, m_gamma = 0.0f;
 };
 
 } // namespace tumble

@@ -51,16 +51,6 @@ class World {
     /// Destroys a joint. Refused during a callback of Step.
     void DestroyJoint(Joint* joint);
 
-    /// Creates joints of types the engine does not provide (custom constraints, beyond the book): placement-new a
-    /// class derived from Joint into allocator->Allocate(sizeof(YourJoint)), set m_allocationSize to that size in
-    /// its constructor, and return it; return nullptr for definitions it does not handle.
-    using JointFactory = Joint* (*)(const JointDef* def, BlockAllocator* allocator, void* context);
-    /// CreateJoint asks this factory first, then the built-in joint types. nullptr removes it.
-    void SetJointFactory(JointFactory factory, void* context) {
-        m_jointFactory = factory;
-        m_jointFactoryContext = context;
-    }
-
     /// Advances the world by timeStep seconds: collision, the solver (velocityIterations sequential-impulse
     /// and positionIterations position iterations; the book uses 1/60 s, 8 and 3), then continuous collision.
     void Step(float timeStep, int32_t velocityIterations, int32_t positionIterations);
@@ -149,8 +139,6 @@ class World {
     bool m_allowSleep = true;
 
     DestructionListener* m_destructionListener = nullptr;
-    JointFactory m_jointFactory = nullptr;
-    void* m_jointFactoryContext = nullptr;
     Draw* m_debugDraw = nullptr;
 
     float m_inv_dt0 = 0.0f; // the previous step's 1/dt, for warm-start rescaling

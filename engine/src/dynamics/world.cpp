@@ -3,6 +3,7 @@
 
 #include <new>
 
+#include "../joints/joint_factory.h"
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
@@ -147,38 +148,9 @@ void World::DestroyBody(Body* b) {
 
 Joint* World::CreateJoint(const JointDef* def) {
     if (RefuseWhenLocked("World::CreateJoint")) return nullptr;
-    // A gear's bodies follow from its joints (each joint's body B), so a gear definition may leave them null.
-    GearJointDef gearDef;
-    if (def != nullptr && def->type == e_gearJoint && (def->bodyA == nullptr || def->bodyB == nullptr)) {
-        gearDef = *static_cast<const GearJointDef*>(def);
-        if (gearDef.joint1 != nullptr && gearDef.bodyA == nullptr) gearDef.bodyA = gearDef.joint1->GetBodyB();
-        if (gearDef.joint2 != nullptr && gearDef.bodyB == nullptr) gearDef.bodyB = gearDef.joint2->GetBodyB();
-        def = &gearDef;
-    }
-    if (def == nullptr || def->bodyA == nullptr || def->bodyB == nullptr) {
-        TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
-        return nullptr;
-    }
-    if (def->bodyA == def->bodyB) {
-        TUMBLE_ERROR("World::CreateJoint", "a joint between a body and itself; no joint created");
-        return nullptr;
-    }
-    if (def->bodyA->m_world != this || def->bodyB->m_world != this) {
-        TUMBLE_ERROR("World::CreateJoint", "the bodies belong to another world; no joint created");
-        return nullptr;
-    }
-    Joint* j = nullptr;
-    if (m_jointFactory != nullptr) j = m_jointFactory(def, &m_blockAllocator, m_jointFactoryContext);
-    if (j == nullptr) j = CreateJointOfType(def, &m_blockAllocator);
+    // The joints module checks the definition and its bodies (a gear finds its bodies from its joints).
+    Joint* j = CreateJointOfType(def, this, &m_blockAllocator);
     if (j == nullptr) return nullptr;
-    if (j->m_allocationSize <= 0 || j->m_bodyA != def->bodyA || j->m_bodyB != def->bodyB) {
-        // A custom factory's bug: the world could not free the joint or would link the wrong bodies. The block
-        // stays in the allocator until the world goes.
-        TUMBLE_ERROR("World::CreateJoint", "the joint factory gave a joint without m_allocationSize or with other "
-                                           "bodies than the definition; no joint created");
-        j->~Joint();
-        return nullptr;
-    }
 
     j->m_prev = nullptr;
     j->m_next = m_jointList;
@@ -203,7 +175,7 @@ Joint* World::CreateJoint(const JointDef* def) {
     bodyB->m_jointList = &j->m_edgeB;
 
     // A joint that stops its bodies colliding: re-filter their contacts at the next step.
-    if (!def->collideConnected) {
+    if (!j->m_collideConnected) {
         for (ContactEdge* edge = bodyB->m_contactList; edge != nullptr; edge = edge->next) {
             if (edge->other == bodyA) edge->contact->m_flags |= Contact::e_filterFlag;
         }

@@ -1,16 +1,16 @@
-// The distance joint (Section 6.6), rigid or soft.
+// The distance joint (Section 6.6), rigid or soft, in the soft step.
 //
-// Derivation. With anchors pA = cA + rA, pB = cB + rB and d = pB - pA, u = d / |d|:
+// Derivation. With anchors pA = cA + rA, pB = cB + rB and d = pB - pA = (dpB - dpA) + (rB - rA) + deltaCenter,
+// u = d / |d|:
 //   C    = |d| - L
 //   Cdot = u . (vB + wB x rB - vA - wA x rA)
 //   J    = [-u, -(rA x u), u, (rB x u)]
-//   K    = J M^-1 J^T = mA + iA (rA x u)^2 + mB + iB (rB x u)^2
-// Rigid (frequencyHz = 0): impulse = -Cdot / K, and the position phase removes C (clamped to
-// maxLinearCorrection per iteration). Soft: the soft part of joint_parts.h turns the row into a spring of
-// stiffness k = m w^2 and damping c = 2 m zeta w on the effective mass m = 1 / K; the position phase then does
-// nothing, since C is the spring's business.
+//   K    = J M^-1 J^T = mA + iA (rA x u)^2 + mB + iB (rB x u)^2   (at the step start: axialMass = 1 / K)
+// Rigid (frequencyHz = 0): a rigid row (the joint softness with bias, rigid when relaxing). Soft: a spring of
+// the user's frequency and damping ratio on the effective mass 1 / K (k = m w^2, c = 2 m zeta w), in both passes.
 #include "tumble/distance_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -45,8 +45,11 @@ Vec2 DistanceJoint::GetAnchorA() const {
 Vec2 DistanceJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulse is per substep: times the substep count it is the step's; along the rod as it is now.
 Vec2 DistanceJoint::GetReactionForce(float inv_dt) const {
-    return (inv_dt * m_impulse) * m_u;
+    Vec2 u = GetAnchorB() - GetAnchorA();
+    if (u.Normalize() <= linearSlop) return Vec2(0.0f, 0.0f);
+    return (inv_dt * float(m_sim->subStepCount) * m_impulse) * u;
 }
 float DistanceJoint::GetReactionTorque(float inv_dt) const {
     (void)inv_dt;
@@ -70,56 +73,53 @@ void DistanceJoint::SetDampingRatio(float ratio) {
     m_dampingRatio = ratio;
 }
 
-void DistanceJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    m_u = p.B->c + m_rB - p.A->c - m_rA;
-    const float length = m_u.Length();
-    if (length > linearSlop) {
-        m_u *= 1.0f / length;
-    } else {
-        m_u.SetZero();
-    }
-    AxisRow row{m_u, Cross(m_rA, m_u), Cross(m_rB, m_u)};
-    float invMass = row.InverseMass(p);
-    const SoftRow soft =
-        SoftSpring(SafeInverse(invMass), m_frequencyHz, m_dampingRatio, length - m_length, data.step.dt);
-    m_gamma = soft.gamma;
-    m_bias = soft.bias;
-    invMass += m_gamma;
-    m_mass = SafeInverse(invMass);
-    if (!data.step.warmStarting) m_impulse = 0.0f;
+namespace {
+
+// The rod's direction and length now; no direction (and so no impulse) for anchors closer than linearSlop.
+Vec2 RodDirection(const Vec2& d, float* length) {
+    Vec2 u = d;
+    *length = u.Normalize();
+    return *length > linearSlop ? u : Vec2(0.0f, 0.0f);
 }
 
-void DistanceJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_impulse *= data.step.dtRatio;
-    p.ApplyImpulse(m_rA, m_rB, m_impulse * m_u);
+} // namespace
+
+void JointSolver::Prepare(DistanceJoint* j, StepContext* context) {
+    DistanceSim* s = Sim<DistanceSim>(j);
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, j->m_localAnchorA, j->m_localAnchorB);
+    float length = 0.0f;
+    const Vec2 u = RodDirection(s->deltaCenter + s->frameB - s->frameA, &length);
+    const float crA = Cross(s->frameA, u);
+    const float crB = Cross(s->frameB, u);
+    s->axialMass = SafeInverse(s->mA + s->mB + s->iA * crA * crA + s->iB * crB * crB);
+    s->spring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    j->m_impulse *= WarmStartScale(s, context);
 }
 
-void DistanceJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const float Cdot = Dot(m_u, p.RelativeVelocity(m_rA, m_rB));
-    const float impulse = -m_mass * (Cdot + m_bias + m_gamma * m_impulse);
-    m_impulse += impulse;
-    p.ApplyImpulse(m_rA, m_rB, impulse * m_u);
+void JointSolver::WarmStart(DistanceJoint* j, StepContext* context) {
+    const DistanceSim& s = *Sim<DistanceSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    float length = 0.0f;
+    const Vec2 u = RodDirection(p.Separation(s, rA, rB), &length);
+    p.ApplyImpulse(rA, rB, j->m_impulse * u);
 }
 
-bool DistanceJoint::SolvePositionConstraints(const SolverData& data) {
-    if (m_frequencyHz > 0.0f) return true; // a spring: its length error is not an error
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Vec2 rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    Vec2 u = p.B->c + rB - p.A->c - rA;
-    const float length = u.Normalize();
-    const float C = Clamp(length - m_length, -maxLinearCorrection, maxLinearCorrection);
-    const AxisRow row{u, Cross(rA, u), Cross(rB, u)};
-    const float impulse = -SafeInverse(row.InverseMass(p)) * C;
-    p.ApplyCorrection(rA, rB, impulse * u);
-    return Abs(C) < linearSlop;
+void JointSolver::Solve(DistanceJoint* j, StepContext* context, bool useBias) {
+    const DistanceSim& s = *Sim<DistanceSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    float length = 0.0f;
+    const Vec2 u = RodDirection(p.Separation(s, rA, rB), &length);
+    const float C = length - j->m_length;
+    const RowScales r = j->m_frequencyHz > 0.0f ? SpringRow(C, s.spring) : RigidRow(C, context->jointSoftness, useBias);
+    const float impulse = RowImpulse(s.axialMass, Dot(u, p.RelativeVelocity(rA, rB)), r, j->m_impulse);
+    j->m_impulse += impulse;
+    p.ApplyImpulse(rA, rB, impulse * u);
 }
 
 } // namespace tumble

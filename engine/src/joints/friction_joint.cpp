@@ -1,11 +1,13 @@
-// The friction joint (Section 6.6): top-down friction at an anchor.
+// The friction joint (Section 6.6): top-down friction at an anchor, in the soft step.
 //
 // Derivation. Point part, Cdot = vB + wB x rB - vA - wA x rA (2 rows), K the point mass of joint_parts.h;
-// angle part, Cdot = wB - wA, K = iA + iB. There is no position error: both are velocity-only rows, whose
-// accumulated impulses are clamped to |P| <= h maxForce (a disc, as Coulomb friction in the plane) and
-// |L| <= h maxTorque. A body with a friction joint to the ground therefore decelerates at maxForce / mass.
+// angle part, Cdot = wB - wA, K = iA + iB. There is no position error: both are velocity-only rows, solved the
+// same way in both passes, whose accumulated impulses are clamped to |P| <= h maxForce (a disc, as Coulomb
+// friction in the plane) and |L| <= h maxTorque per substep. A body with a friction joint to the ground therefore
+// decelerates at maxForce / mass.
 #include "tumble/friction_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -38,11 +40,12 @@ Vec2 FrictionJoint::GetAnchorA() const {
 Vec2 FrictionJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulses are per substep: times the substep count they are the step's.
 Vec2 FrictionJoint::GetReactionForce(float inv_dt) const {
-    return inv_dt * m_linearImpulse;
+    return (inv_dt * float(m_sim->subStepCount)) * m_linearImpulse;
 }
 float FrictionJoint::GetReactionTorque(float inv_dt) const {
-    return inv_dt * m_angularImpulse;
+    return inv_dt * float(m_sim->subStepCount) * m_angularImpulse;
 }
 void FrictionJoint::SetMaxForce(float force) {
     if (!CheckNonNegative("FrictionJoint::SetMaxForce", "maxForce", force)) return;
@@ -53,45 +56,38 @@ void FrictionJoint::SetMaxTorque(float torque) {
     m_maxTorque = torque;
 }
 
-void FrictionJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    m_linearMass = PointMass(p, m_rA, m_rB).GetInverse();
-    m_angularMass = SafeInverse(p.iA + p.iB);
-    if (!data.step.warmStarting) {
-        m_linearImpulse.SetZero();
-        m_angularImpulse = 0.0f;
-    }
+void JointSolver::Prepare(FrictionJoint* j, StepContext* context) {
+    FrictionSim* s = Sim<FrictionSim>(j);
+    PrepareBase(s, GetSolverBodyRef(j->m_bodyA), GetSolverBodyRef(j->m_bodyB), j->m_localAnchorA, j->m_localAnchorB);
+    s->angularMass = SafeInverse(s->iA + s->iB);
+    const float scale = WarmStartScale(s, context);
+    j->m_linearImpulse *= scale;
+    j->m_angularImpulse *= scale;
 }
 
-void FrictionJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_linearImpulse *= data.step.dtRatio;
-    m_angularImpulse *= data.step.dtRatio;
-    p.ApplyImpulse(m_rA, m_rB, m_linearImpulse, m_angularImpulse);
+void JointSolver::WarmStart(FrictionJoint* j, StepContext* context) {
+    const FrictionSim& s = *Sim<FrictionSim>(j);
+    const BodyPair p(context, s);
+    p.ApplyImpulse(p.AnchorA(s), p.AnchorB(s), j->m_linearImpulse, j->m_angularImpulse);
 }
 
-void FrictionJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const float h = data.step.dt;
+void JointSolver::Solve(FrictionJoint* j, StepContext* context, bool useBias) {
+    (void)useBias; // no position error: the same in both passes
+    const FrictionSim& s = *Sim<FrictionSim>(j);
+    const BodyPair p(context, s);
+    const float h = context->h;
     {
         const float Cdot = p.B->w - p.A->w;
-        const float maxImpulse = h * m_maxTorque;
-        p.ApplyAngular(ClampAccumulated(&m_angularImpulse, -m_angularMass * Cdot, -maxImpulse, maxImpulse));
+        const float maxImpulse = h * j->m_maxTorque;
+        p.ApplyAngular(ClampAccumulated(&j->m_angularImpulse, -s.angularMass * Cdot, -maxImpulse, maxImpulse));
     }
     {
-        const Vec2 Cdot = p.RelativeVelocity(m_rA, m_rB);
-        const Vec2 impulse = ClampAccumulated(&m_linearImpulse, -Mul(m_linearMass, Cdot), h * m_maxForce);
-        p.ApplyImpulse(m_rA, m_rB, impulse);
+        const Vec2 rA = p.AnchorA(s);
+        const Vec2 rB = p.AnchorB(s);
+        const Vec2 Cdot = p.RelativeVelocity(rA, rB);
+        const Vec2 raw = -PointMass(p, rA, rB).Solve(Cdot);
+        p.ApplyImpulse(rA, rB, ClampAccumulated(&j->m_linearImpulse, raw, h * j->m_maxForce));
     }
-}
-
-bool FrictionJoint::SolvePositionConstraints(const SolverData& data) {
-    (void)data;
-    return true;
 }
 
 } // namespace tumble

@@ -1,4 +1,4 @@
-// The gear joint (Section 6.6): couples the coordinates of two revolute or prismatic joints.
+// The gear joint (Section 6.6): couples the coordinates of two revolute or prismatic joints, in the soft step.
 //
 // Derivation. Joint 1 joins body C (its body A) to body A (its body B); joint 2 joins D to B. Their coordinates:
 //   revolute:  q = aA - aC - referenceAngle
@@ -9,14 +9,16 @@
 // with, for a revolute joint 1: JvAC = 0, JwA = JwC = 1; for a prismatic joint 1 with u = axisC in the world:
 // JvAC = u, JwA = rA x u, JwC = rC x u (rC from C's centre to its anchor, rA from A's centre to its anchor);
 // joint 2 likewise, every term times ratio. One row over four bodies:
-//   K = mA |JvAC|^2 + mC |JvAC|^2 + iA JwA^2 + iC JwC^2 + (the same for B, D),
-// impulse = -Cdot / K, applied to all four bodies, and the position phase removes C the same way.
-// Bodies C and D are usually static (the ground); when dynamic they are reached through the coupled joints'
-// solver slots (the island builder puts each coupled joint in the gear's island, since A and C are joined by it).
+//   K = mA |JvAC|^2 + mC |JvAC|^2 + iA JwA^2 + iC JwC^2 + (the same for B, D).
+// Prepare computes J, K and the error C0 at the step start; a substep's error is C0 plus J applied to the bodies'
+// motion since then (dp, and the angle of dq): exact for revolute sides, first order for prismatic ones. A rigid
+// row (joint softness with bias, rigid when relaxing). All four bodies come from GetSolverBodyRef, so C and D
+// (usually static ground) are solved like A and B when they move.
 #include "tumble/gear_joint.h"
 
 #include <initializer_list>
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -87,22 +89,21 @@ GearJoint::GearJoint(const GearJointDef* def)
 float GearJoint::AttachSide(Joint* joint, const Transform& xfBody, const Transform& xfGround, float angleBody,
                             float angleGround, Vec2* localAnchorGround, Vec2* localAnchorBody, float* referenceAngle,
                             Vec2* localAxis, GearJoint** nextGear) {
+    GearJoint** list = JointSolver::GearListOf(joint);
+    *nextGear = *list;
+    *list = this;
     if (joint->GetType() == e_revoluteJoint) {
-        auto* revolute = static_cast<RevoluteJoint*>(joint);
-        *localAnchorGround = revolute->m_localAnchorA;
-        *localAnchorBody = revolute->m_localAnchorB;
-        *referenceAngle = revolute->m_referenceAngle;
-        *nextGear = revolute->m_gears;
-        revolute->m_gears = this;
+        const auto* revolute = static_cast<const RevoluteJoint*>(joint);
+        *localAnchorGround = revolute->GetLocalAnchorA();
+        *localAnchorBody = revolute->GetLocalAnchorB();
+        *referenceAngle = revolute->GetReferenceAngle();
         return angleBody - angleGround - *referenceAngle;
     }
-    auto* prismatic = static_cast<PrismaticJoint*>(joint);
-    *localAnchorGround = prismatic->m_localAnchorA;
-    *localAnchorBody = prismatic->m_localAnchorB;
-    *referenceAngle = prismatic->m_referenceAngle;
-    *localAxis = prismatic->m_localXAxisA;
-    *nextGear = prismatic->m_gears;
-    prismatic->m_gears = this;
+    const auto* prismatic = static_cast<const PrismaticJoint*>(joint);
+    *localAnchorGround = prismatic->GetLocalAnchorA();
+    *localAnchorBody = prismatic->GetLocalAnchorB();
+    *referenceAngle = prismatic->GetReferenceAngle();
+    *localAxis = prismatic->GetLocalAxisA();
     const Vec2 pBody = MulT(xfGround.q, Mul(xfBody.q, *localAnchorBody) + (xfBody.p - xfGround.p));
     return Dot(pBody - *localAnchorGround, *localAxis);
 }
@@ -111,8 +112,7 @@ GearJoint::~GearJoint() {
     // Unlink from the gear lists of the coupled joints that are still alive.
     for (Joint* joint : {m_joint1, m_joint2}) {
         if (joint == nullptr) continue;
-        GearJoint** link = joint->GetType() == e_revoluteJoint ? &static_cast<RevoluteJoint*>(joint)->m_gears
-                                                               : &static_cast<PrismaticJoint*>(joint)->m_gears;
+        GearJoint** link = JointSolver::GearListOf(joint);
         while (*link != nullptr) {
             GearJoint* gear = *link;
             GearJoint** next = joint == gear->m_joint1 ? &gear->m_nextGear1 : &gear->m_nextGear2;
@@ -125,7 +125,13 @@ GearJoint::~GearJoint() {
     }
 }
 
-void GearJoint::DetachAll(GearJoint* head, const Joint* dying) {
+GearJoint** JointSolver::GearListOf(Joint* joint) {
+    if (joint->GetType() == e_revoluteJoint) return &static_cast<RevoluteJoint*>(joint)->m_gears;
+    if (joint->GetType() == e_prismaticJoint) return &static_cast<PrismaticJoint*>(joint)->m_gears;
+    return nullptr;
+}
+
+void JointSolver::DetachGears(GearJoint* head, const Joint* dying) {
     GearJoint* gear = head;
     while (gear != nullptr) {
         GearJoint* next = gear->NextGearOf(dying);
@@ -143,20 +149,8 @@ void GearJoint::DetachAll(GearJoint* head, const Joint* dying) {
 
 GearJoint* GearJoint::FirstGearOf(Joint* joint) {
     if (joint == nullptr) return nullptr;
-    if (joint->GetType() == e_revoluteJoint) return static_cast<RevoluteJoint*>(joint)->m_gears;
-    if (joint->GetType() == e_prismaticJoint) return static_cast<PrismaticJoint*>(joint)->m_gears;
-    return nullptr;
-}
-
-int32_t GearJoint::OuterSlot(const Joint* joint, const Body* body) {
-    if (body->GetType() == staticBody) return -1;
-    // The coupled joint's flag and slots are set by this step's island builder when it is solved this step.
-    if (joint->GetType() == e_revoluteJoint) {
-        const auto* r = static_cast<const RevoluteJoint*>(joint);
-        return r->m_islandFlag ? r->m_indexA : -1;
-    }
-    const auto* p = static_cast<const PrismaticJoint*>(joint);
-    return p->m_islandFlag ? p->m_indexA : -1;
+    GearJoint** list = JointSolver::GearListOf(joint);
+    return list != nullptr ? *list : nullptr;
 }
 
 void GearJoint::SetRatio(float ratio) {
@@ -173,16 +167,19 @@ Vec2 GearJoint::GetAnchorA() const {
 Vec2 GearJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulse is per substep: times the substep count it is the step's.
 Vec2 GearJoint::GetReactionForce(float inv_dt) const {
-    return (inv_dt * m_impulse) * m_JvAC;
+    const GearSim* s = JointSolver::Sim<GearSim>(this);
+    return (inv_dt * float(s->subStepCount) * m_impulse) * s->JvAC;
 }
 float GearJoint::GetReactionTorque(float inv_dt) const {
-    return inv_dt * m_impulse * m_JwA;
+    const GearSim* s = JointSolver::Sim<GearSim>(this);
+    return inv_dt * float(s->subStepCount) * m_impulse * s->JwA;
 }
 
 namespace {
 
-// One side of the gear (A with C, or B with D): its Jacobian terms and its share of K.
+// One side of the gear (A with C, or B with D) at the step start: its Jacobian terms, share of K and coordinate.
 struct GearSide {
     Vec2 Jv;
     float JwNear = 0.0f; // on the geared body (A or B)
@@ -191,132 +188,129 @@ struct GearSide {
     float coordinate = 0.0f;
 };
 
-GearSide MakeSide(bool revolute, float scale, const SolverBody& near, const SolverBody& far, const Vec2& anchorNear,
-                  const Vec2& anchorFar, const Vec2& lcNear, const Vec2& lcFar, const Vec2& localAxisFar,
-                  float referenceAngle) {
+// A body's inverse masses as the gear uses them: 0 without a state (never written back).
+float InvMass(const SolverBodyRef& r) {
+    return r.index >= 0 ? r.invMass : 0.0f;
+}
+float InvI(const SolverBodyRef& r) {
+    return r.index >= 0 ? r.invI : 0.0f;
+}
+
+GearSide MakeSide(bool revolute, float scale, const SolverBodyRef& near, const SolverBodyRef& far,
+                  const Vec2& anchorNear, const Vec2& anchorFar, const Vec2& localAxisFar, float referenceAngle) {
     GearSide s;
     if (revolute) {
         s.JwNear = scale;
         s.JwFar = scale;
-        s.invMass = scale * scale * (near.invI + far.invI);
-        s.coordinate = near.a - far.a - referenceAngle;
+        s.invMass = scale * scale * (InvI(near) + InvI(far));
+        s.coordinate = near.angle - far.angle - referenceAngle;
         return s;
     }
-    const Rot qFar(far.a);
-    const Vec2 u = Mul(qFar, localAxisFar);
-    const Vec2 rFar = Mul(qFar, anchorFar - lcFar);
-    const Vec2 rNear = LeverArm(near.a, anchorNear, lcNear);
+    const Vec2 u = Mul(far.q, localAxisFar);
+    const Vec2 rFar = Mul(far.q, anchorFar - far.localCenter);
+    const Vec2 rNear = Mul(near.q, anchorNear - near.localCenter);
     s.Jv = scale * u;
     s.JwFar = scale * Cross(rFar, u);
     s.JwNear = scale * Cross(rNear, u);
-    s.invMass =
-        scale * scale * (far.invMass + near.invMass) + far.invI * s.JwFar * s.JwFar + near.invI * s.JwNear * s.JwNear;
-    const Vec2 pFar = anchorFar - lcFar;
-    const Vec2 pNear = MulT(qFar, rNear + (near.c - far.c));
+    s.invMass = scale * scale * (InvMass(far) + InvMass(near)) + InvI(far) * s.JwFar * s.JwFar +
+                InvI(near) * s.JwNear * s.JwNear;
+    const Vec2 pFar = anchorFar - far.localCenter;
+    const Vec2 pNear = MulT(far.q, rNear + (near.center - far.center));
     s.coordinate = Dot(pNear - pFar, localAxisFar);
     return s;
 }
 
+// The four states of one solver call; local identity copies for bodies without one.
+class GearBodies {
+    BodyState m_local[4] = {identityBodyState, identityBodyState, identityBodyState, identityBodyState};
+
+  public:
+    BodyState* A;
+    BodyState* B;
+    BodyState* C;
+    BodyState* D;
+
+    GearBodies(StepContext* context, const GearSim& s)
+        : A(StateOf(context, s.indexA, &m_local[0])), B(StateOf(context, s.indexB, &m_local[1])),
+          C(StateOf(context, s.indexC, &m_local[2])), D(StateOf(context, s.indexD, &m_local[3])) {}
+    GearBodies(const GearBodies&) = delete;
+    GearBodies& operator=(const GearBodies&) = delete;
+
+    void Apply(const GearSim& s, float impulse) const {
+        A->v += (s.mA * impulse) * s.JvAC;
+        A->w += s.iA * impulse * s.JwA;
+        B->v += (s.mB * impulse) * s.JvBD;
+        B->w += s.iB * impulse * s.JwB;
+        C->v -= (s.mC * impulse) * s.JvAC;
+        C->w -= s.iC * impulse * s.JwC;
+        D->v -= (s.mD * impulse) * s.JvBD;
+        D->w -= s.iD * impulse * s.JwD;
+    }
+};
+
 } // namespace
 
-void GearJoint::InitVelocityConstraints(const SolverData& data) {
-    if (IsOrphaned()) {
-        m_impulse = 0.0f;
+void JointSolver::Prepare(GearJoint* j, StepContext* context) {
+    GearSim* s = Sim<GearSim>(j);
+    const float scale = WarmStartScale(s, context);
+    if (j->IsOrphaned()) {
+        j->m_impulse = 0.0f;
+        s->indexA = s->indexB = s->indexC = s->indexD = -1;
         return;
     }
-    m_lcA = m_bodyA->GetLocalCenter();
-    m_lcB = m_bodyB->GetLocalCenter();
-    m_lcC = m_bodyC->GetLocalCenter();
-    m_lcD = m_bodyD->GetLocalCenter();
-    m_indexC = OuterSlot(m_joint1, m_bodyC);
-    m_indexD = OuterSlot(m_joint2, m_bodyD);
-    for (int k = 0; k < 2; ++k) {
-        const Body* body = k == 0 ? m_bodyC : m_bodyD;
-        SolverBody& fixed = k == 0 ? m_fixedC : m_fixedD;
-        fixed.c = body->GetWorldCenter();
-        fixed.a = body->GetAngle();
-        fixed.v = body->GetLinearVelocity();
-        fixed.w = body->GetAngularVelocity();
-        fixed.invMass = 0.0f;
-        fixed.invI = 0.0f;
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    const SolverBodyRef c = GetSolverBodyRef(j->m_bodyC);
+    const SolverBodyRef d = GetSolverBodyRef(j->m_bodyD);
+    s->indexA = a.index;
+    s->indexB = b.index;
+    s->indexC = c.index;
+    s->indexD = d.index;
+    s->mA = InvMass(a);
+    s->mB = InvMass(b);
+    s->mC = InvMass(c);
+    s->mD = InvMass(d);
+    s->iA = InvI(a);
+    s->iB = InvI(b);
+    s->iC = InvI(c);
+    s->iD = InvI(d);
+    const GearSide s1 = MakeSide(j->m_typeA == e_revoluteJoint, 1.0f, a, c, j->m_localAnchorA, j->m_localAnchorC,
+                                 j->m_localAxisC, j->m_referenceAngleA);
+    const GearSide s2 = MakeSide(j->m_typeB == e_revoluteJoint, j->m_ratio, b, d, j->m_localAnchorB, j->m_localAnchorD,
+                                 j->m_localAxisD, j->m_referenceAngleB);
+    s->JvAC = s1.Jv;
+    s->JwA = s1.JwNear;
+    s->JwC = s1.JwFar;
+    s->JvBD = s2.Jv;
+    s->JwB = s2.JwNear;
+    s->JwD = s2.JwFar;
+    s->mass = SafeInverse(s1.invMass + s2.invMass);
+    s->C0 = s1.coordinate + j->m_ratio * s2.coordinate - j->m_constant;
+    j->m_impulse *= scale;
+}
+
+void JointSolver::WarmStart(GearJoint* j, StepContext* context) {
+    if (j->IsOrphaned()) return;
+    const GearSim& s = *Sim<GearSim>(j);
+    const GearBodies g(context, s);
+    g.Apply(s, j->m_impulse);
+}
+
+void JointSolver::Solve(GearJoint* j, StepContext* context, bool useBias) {
+    if (j->IsOrphaned()) return;
+    const GearSim& s = *Sim<GearSim>(j);
+    const GearBodies g(context, s);
+    const float Cdot = Dot(s.JvAC, g.A->v - g.C->v) + Dot(s.JvBD, g.B->v - g.D->v) + (s.JwA * g.A->w - s.JwC * g.C->w) +
+                       (s.JwB * g.B->w - s.JwD * g.D->w);
+    float C = 0.0f;
+    if (useBias) {
+        C = s.C0 + Dot(s.JvAC, g.A->dp - g.C->dp) + Dot(s.JvBD, g.B->dp - g.D->dp) +
+            (s.JwA * g.A->dq.GetAngle() - s.JwC * g.C->dq.GetAngle()) +
+            (s.JwB * g.B->dq.GetAngle() - s.JwD * g.D->dq.GetAngle());
     }
-    const SolverBody& A = data.bodies[m_indexA];
-    const SolverBody& B = data.bodies[m_indexB];
-    const SolverBody& C = *Outer(data, 0);
-    const SolverBody& D = *Outer(data, 1);
-    const GearSide s1 = MakeSide(m_typeA == e_revoluteJoint, 1.0f, A, C, m_localAnchorA, m_localAnchorC, m_lcA, m_lcC,
-                                 m_localAxisC, m_referenceAngleA);
-    const GearSide s2 = MakeSide(m_typeB == e_revoluteJoint, m_ratio, B, D, m_localAnchorB, m_localAnchorD, m_lcB,
-                                 m_lcD, m_localAxisD, m_referenceAngleB);
-    m_JvAC = s1.Jv;
-    m_JwA = s1.JwNear;
-    m_JwC = s1.JwFar;
-    m_JvBD = s2.Jv;
-    m_JwB = s2.JwNear;
-    m_JwD = s2.JwFar;
-    m_mass = SafeInverse(s1.invMass + s2.invMass);
-    if (!data.step.warmStarting) m_impulse = 0.0f;
-}
-
-namespace {
-
-void ApplyGear(SolverBody* A, SolverBody* B, SolverBody* C, SolverBody* D, const Vec2& JvAC, const Vec2& JvBD,
-               float JwA, float JwB, float JwC, float JwD, float impulse) {
-    A->v += (A->invMass * impulse) * JvAC;
-    A->w += A->invI * impulse * JwA;
-    B->v += (B->invMass * impulse) * JvBD;
-    B->w += B->invI * impulse * JwB;
-    C->v -= (C->invMass * impulse) * JvAC;
-    C->w -= C->invI * impulse * JwC;
-    D->v -= (D->invMass * impulse) * JvBD;
-    D->w -= D->invI * impulse * JwD;
-}
-
-} // namespace
-
-void GearJoint::WarmStart(const SolverData& data) {
-    if (IsOrphaned()) return;
-    m_impulse *= data.step.dtRatio;
-    ApplyGear(&data.bodies[m_indexA], &data.bodies[m_indexB], Outer(data, 0), Outer(data, 1), m_JvAC, m_JvBD, m_JwA,
-              m_JwB, m_JwC, m_JwD, m_impulse);
-}
-
-void GearJoint::SolveVelocityConstraints(const SolverData& data) {
-    if (IsOrphaned()) return;
-    SolverBody* A = &data.bodies[m_indexA];
-    SolverBody* B = &data.bodies[m_indexB];
-    SolverBody* C = Outer(data, 0);
-    SolverBody* D = Outer(data, 1);
-    const float Cdot = Dot(m_JvAC, A->v - C->v) + Dot(m_JvBD, B->v - D->v) + (m_JwA * A->w - m_JwC * C->w) +
-                       (m_JwB * B->w - m_JwD * D->w);
-    const float impulse = -m_mass * Cdot;
-    m_impulse += impulse;
-    ApplyGear(A, B, C, D, m_JvAC, m_JvBD, m_JwA, m_JwB, m_JwC, m_JwD, impulse);
-}
-
-bool GearJoint::SolvePositionConstraints(const SolverData& data) {
-    if (IsOrphaned()) return true;
-    SolverBody* A = &data.bodies[m_indexA];
-    SolverBody* B = &data.bodies[m_indexB];
-    SolverBody* C = Outer(data, 0);
-    SolverBody* D = Outer(data, 1);
-    const GearSide s1 = MakeSide(m_typeA == e_revoluteJoint, 1.0f, *A, *C, m_localAnchorA, m_localAnchorC, m_lcA, m_lcC,
-                                 m_localAxisC, m_referenceAngleA);
-    const GearSide s2 = MakeSide(m_typeB == e_revoluteJoint, m_ratio, *B, *D, m_localAnchorB, m_localAnchorD, m_lcB,
-                                 m_lcD, m_localAxisD, m_referenceAngleB);
-    const float C0 = s1.coordinate + m_ratio * s2.coordinate - m_constant;
-    const float mass = SafeInverse(s1.invMass + s2.invMass);
-    const float impulse = -mass * C0;
-    A->c += (A->invMass * impulse) * s1.Jv;
-    A->a += A->invI * impulse * s1.JwNear;
-    B->c += (B->invMass * impulse) * s2.Jv;
-    B->a += B->invI * impulse * s2.JwNear;
-    C->c -= (C->invMass * impulse) * s1.Jv;
-    C->a -= C->invI * impulse * s1.JwFar;
-    D->c -= (D->invMass * impulse) * s2.Jv;
-    D->a -= D->invI * impulse * s2.JwFar;
-    // The coordinates mix radians and metres; linearSlop is the book's tolerance for both.
-    return Abs(C0) < linearSlop;
+    const float impulse = RowImpulse(s.mass, Cdot, RigidRow(C, context->jointSoftness, useBias), j->m_impulse);
+    j->m_impulse += impulse;
+    g.Apply(s, impulse);
 }
 
 } // namespace tumble

@@ -1,14 +1,15 @@
-// The joint factory World::CreateJoint calls (Section 6.6): checks the definition of the type it names, then
-// placement-constructs the joint in the world's block allocator and records its size, so that the world can free
-// it without knowing its type. A bad definition is reported and creates nothing.
-#include <new>
+// The joint factory World::CreateJoint calls (Section 6.6): checks the bodies and the definition of the type it
+// names, then constructs the joint and its solver data in one block of the world's block allocator and records
+// its size, so that the world can free it without knowing its type. A bad definition is reported and creates
+// nothing.
+#include "joint_factory.h"
 
-#include "tumble/block_allocator.h"
+#include "joint_access.h"
+#include "tumble/body.h"
 #include "tumble/distance_joint.h"
 #include "tumble/error.h"
 #include "tumble/friction_joint.h"
 #include "tumble/gear_joint.h"
-#include "tumble/joint.h"
 #include "tumble/motor_joint.h"
 #include "tumble/mouse_joint.h"
 #include "tumble/prismatic_joint.h"
@@ -20,44 +21,66 @@
 
 namespace tumble {
 
-/// Friend of every joint type: the one place that may call their constructors.
-struct JointMaker {
-    template <typename J, typename D>
-    static Joint* Make(const JointDef* def, BlockAllocator* allocator) {
-        static_assert(sizeof(J) <= BlockAllocator::maxBlockSize, "joints come from the block allocator");
-        const D* d = static_cast<const D*>(def);
-        if (!J::IsValidDef(d)) return nullptr;
-        void* memory = allocator->Allocate(static_cast<int32_t>(sizeof(J)));
-        J* joint = new (memory) J(d);
-        joint->m_allocationSize = static_cast<int32_t>(sizeof(J));
-        return joint;
-    }
-};
+namespace {
 
-Joint* CreateJointOfType(const JointDef* def, BlockAllocator* allocator) {
+// The checks every joint's bodies pass.
+bool BodiesAreValid(const JointDef* def, const World* world) {
+    if (def->bodyA == nullptr || def->bodyB == nullptr) {
+        TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
+        return false;
+    }
+    if (def->bodyA == def->bodyB) {
+        TUMBLE_ERROR("World::CreateJoint", "a joint between a body and itself; no joint created");
+        return false;
+    }
+    if (def->bodyA->GetWorld() != world || def->bodyB->GetWorld() != world) {
+        TUMBLE_ERROR("World::CreateJoint", "the bodies belong to another world; no joint created");
+        return false;
+    }
+    return true;
+}
+
+template <typename J, typename D, typename S>
+Joint* Make(const JointDef* def, const World* world, BlockAllocator* allocator) {
+    if (!BodiesAreValid(def, world)) return nullptr;
+    return JointSolver::Make<J, D, S>(static_cast<const D*>(def), allocator);
+}
+
+} // namespace
+
+Joint* CreateJointOfType(const JointDef* def, const World* world, BlockAllocator* allocator) {
+    if (def == nullptr) {
+        TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
+        return nullptr;
+    }
     switch (def->type) {
         case e_distanceJoint:
-            return JointMaker::Make<DistanceJoint, DistanceJointDef>(def, allocator);
+            return Make<DistanceJoint, DistanceJointDef, DistanceSim>(def, world, allocator);
         case e_revoluteJoint:
-            return JointMaker::Make<RevoluteJoint, RevoluteJointDef>(def, allocator);
+            return Make<RevoluteJoint, RevoluteJointDef, RevoluteSim>(def, world, allocator);
         case e_prismaticJoint:
-            return JointMaker::Make<PrismaticJoint, PrismaticJointDef>(def, allocator);
-        case e_gearJoint:
-            return JointMaker::Make<GearJoint, GearJointDef>(def, allocator);
+            return Make<PrismaticJoint, PrismaticJointDef, PrismaticSim>(def, world, allocator);
+        case e_gearJoint: {
+            // A gear's bodies follow from its joints (each joint's body B), so its definition may leave them null.
+            GearJointDef gearDef = *static_cast<const GearJointDef*>(def);
+            if (gearDef.joint1 != nullptr && gearDef.bodyA == nullptr) gearDef.bodyA = gearDef.joint1->GetBodyB();
+            if (gearDef.joint2 != nullptr && gearDef.bodyB == nullptr) gearDef.bodyB = gearDef.joint2->GetBodyB();
+            return Make<GearJoint, GearJointDef, GearSim>(&gearDef, world, allocator);
+        }
         case e_pulleyJoint:
-            return JointMaker::Make<PulleyJoint, PulleyJointDef>(def, allocator);
+            return Make<PulleyJoint, PulleyJointDef, PulleySim>(def, world, allocator);
         case e_mouseJoint:
-            return JointMaker::Make<MouseJoint, MouseJointDef>(def, allocator);
+            return Make<MouseJoint, MouseJointDef, MouseSim>(def, world, allocator);
         case e_wheelJoint:
-            return JointMaker::Make<WheelJoint, WheelJointDef>(def, allocator);
+            return Make<WheelJoint, WheelJointDef, WheelSim>(def, world, allocator);
         case e_weldJoint:
-            return JointMaker::Make<WeldJoint, WeldJointDef>(def, allocator);
+            return Make<WeldJoint, WeldJointDef, WeldSim>(def, world, allocator);
         case e_frictionJoint:
-            return JointMaker::Make<FrictionJoint, FrictionJointDef>(def, allocator);
+            return Make<FrictionJoint, FrictionJointDef, FrictionSim>(def, world, allocator);
         case e_ropeJoint:
-            return JointMaker::Make<RopeJoint, RopeJointDef>(def, allocator);
+            return Make<RopeJoint, RopeJointDef, RopeSim>(def, world, allocator);
         case e_motorJoint:
-            return JointMaker::Make<MotorJoint, MotorJointDef>(def, allocator);
+            return Make<MotorJoint, MotorJointDef, MotorSim>(def, world, allocator);
         case e_unknownJoint:
             break;
     }

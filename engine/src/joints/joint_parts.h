@@ -1,38 +1,49 @@
-// The pieces every joint is built from, written once (STYLE.md point 3, in the spirit of Jolt's ConstraintPart).
+// The pieces every joint is built from, written once (STYLE.md point 3, in the spirit of Jolt's ConstraintPart),
+// for the soft step (spec/solver.md; Erin Catto's "Solver2D").
 //
-// A joint constraint C(x) = 0 between bodies A and B has a velocity form Cdot = J v = 0 with
-// v = (vA, wA, vB, wB). Sequential impulses (the book's Section 6.5.4) solve it one constraint at a time:
-//   impulse = -K^-1 (Cdot + bias),   K = J M^-1 J^T (the effective mass's inverse),
-// and apply M^-1 J^T impulse to the velocities. The position phase does the same with C in place of Cdot
-// (non-linear Gauss-Seidel). The parts here are
-//   * BodyPair: the two bodies' solver states and inverse masses, read once per hook;
-//   * point part: C = pB - pA (2 rows), K the 2x2 matrix of PointMass;
-//   * angle part: C = aB - aA - reference (1 row), K = iA + iB;
-//   * axis part: C = dot(d, n) for a direction n fixed in A and d = pB - pA (1 row),
-//     J = [-n, -cross(d + rA, n), n, cross(rB, n)];
-//   * soft part: the frequency / damping ratio form of a spring (Box2D 2.2's soft constraints), which turns a
-//     rigid row into a damped spring by adding gamma to K and a bias proportional to C;
-//   * limit state and clamped accumulation, shared by motors, limits and friction.
-// Everything is inline and allocation-free: these run in the solver's inner loops on the contiguous SolverBody
-// array (engine.md "Performance").
+// A joint constraint C(x) = 0 between bodies A and B has a velocity form Cdot = J v with v = (vA, wA, vB, wB)
+// and effective mass m = 1 / K, K = J M^-1 J^T. Positions are never stored: Prepare keeps the anchors relative to
+// the centres of mass (frames, world orientation at the step start) and the centres' separation; in a substep
+// the current anchors are r = Rotate(dq, frame) and the current error follows from the bodies' dp, e.g. for a
+// point C = (dpB - dpA) + (rB - rA) + deltaCenter. Every row's impulse is
+//   impulse = -massScale m (Cdot + bias) - impulseScale accumulated
+// with (bias, massScale, impulseScale) from a RowScales:
+//   * rigid rows: soft with the world's joint softness while solving with bias (bias = biasRate C), rigid in
+//     the relax pass (0, 1, 0), so that position error is pushed out without adding energy;
+//   * springs (frequencyHz > 0): the user's softness in both passes;
+//   * one-sided limits on C >= 0: speculative while not reached (bias = C / h, rigid: the row only stops the
+//     approach that would cross it within the substep), soft while violated; accumulated impulse >= 0.
+// Motors and friction rows have no bias; their accumulated impulse is clamped to +/- max force * h.
+// The parts: BodyPair (the two states), the point part (2 rows, PointMass), the angle part (K = iA + iB), the
+// axis part (one row along n), the row scales and the clamped accumulation. Inline and allocation-free.
 #pragma once
 
-#include "tumble/body.h"
+#include <cfloat>
+
+#include "../solver/body_state.h"
+#include "../solver/step_context.h"
+#include "joint_sim.h"
 #include "tumble/math.h"
 #include "tumble/settings.h"
-#include "tumble/time_step.h"
 
 namespace tumble::joints {
 
-/// The two bodies of a joint as the solver sees them in one hook.
-struct BodyPair {
-    SolverBody* A;
-    SolverBody* B;
+/// The two bodies of a joint in one solver call: their states (a local identity copy for a body without one,
+/// which is never written back) and inverse masses.
+class BodyPair {
+    BodyState m_localA = identityBodyState;
+    BodyState m_localB = identityBodyState;
+
+  public:
+    BodyState* A;
+    BodyState* B;
     float mA, mB, iA, iB;
 
-    BodyPair(SolverBody* bodies, int32_t indexA, int32_t indexB)
-        : A(&bodies[indexA]), B(&bodies[indexB]), mA(A->invMass), mB(B->invMass), iA(A->invI), iB(B->invI) {}
-    BodyPair(const SolverData& data, int32_t indexA, int32_t indexB) : BodyPair(data.bodies, indexA, indexB) {}
+    BodyPair(StepContext* context, const JointSim& s)
+        : A(StateOf(context, s.indexA, &m_localA)), B(StateOf(context, s.indexB, &m_localB)), mA(s.mA), mB(s.mB),
+          iA(s.iA), iB(s.iB) {}
+    BodyPair(const BodyPair&) = delete;
+    BodyPair& operator=(const BodyPair&) = delete;
 
     /// Velocity of B's point rB relative to A's point rA (m/s).
     Vec2 RelativeVelocity(const Vec2& rA, const Vec2& rB) const {
@@ -46,35 +57,62 @@ struct BodyPair {
         B->v += mB * P;
         B->w += iB * (Cross(rB, P) + L);
     }
-    /// The position-phase counterpart of ApplyImpulse: moves the centres and angles.
-    void ApplyCorrection(const Vec2& rA, const Vec2& rB, const Vec2& P, float L = 0.0f) const {
-        A->c -= mA * P;
-        A->a -= iA * (Cross(rA, P) + L);
-        B->c += mB * P;
-        B->a += iB * (Cross(rB, P) + L);
-    }
     /// Applies the angular impulse L on B and -L on A.
     void ApplyAngular(float L) const {
         A->w -= iA * L;
         B->w += iB * L;
     }
+    /// The current anchors from the frames of Prepare.
+    Vec2 AnchorA(const JointSim& s) const { return Mul(A->dq, s.frameA); }
+    Vec2 AnchorB(const JointSim& s) const { return Mul(B->dq, s.frameB); }
+    /// The current separation of the anchors, pB - pA (m).
+    Vec2 Separation(const JointSim& s, const Vec2& rA, const Vec2& rB) const {
+        return (B->dp - A->dp) + (rB - rA) + s.deltaCenter;
+    }
+    /// The rotation of B relative to A since the step start (rad).
+    float DeltaAngle() const { return RelativeAngle(A->dq, B->dq); }
+
+    /// The angle of qB relative to qA (rad, in (-pi, pi]).
+    static float RelativeAngle(const Rot& qA, const Rot& qB) { return MulT(qA, qB).GetAngle(); }
 };
 
-/// The lever arm of a body-local anchor at the body's current angle: anchor relative to the centre of mass.
-inline Vec2 LeverArm(float angle, const Vec2& localAnchor, const Vec2& localCenter) {
-    return Mul(Rot(angle), localAnchor - localCenter);
+/// Prepare's common part: solver indices, inverse masses (0 for a body without a state, whose copy is never
+/// written back) and the frames of the anchors.
+inline void PrepareBase(JointSim* s, const SolverBodyRef& a, const SolverBodyRef& b, const Vec2& localAnchorA,
+                        const Vec2& localAnchorB) {
+    s->indexA = a.index;
+    s->indexB = b.index;
+    s->mA = a.index >= 0 ? a.invMass : 0.0f;
+    s->iA = a.index >= 0 ? a.invI : 0.0f;
+    s->mB = b.index >= 0 ? b.invMass : 0.0f;
+    s->iB = b.index >= 0 ? b.invI : 0.0f;
+    s->frameA = Mul(a.q, localAnchorA - a.localCenter);
+    s->frameB = Mul(b.q, localAnchorB - b.localCenter);
+    s->deltaCenter = b.center - a.center;
+}
+
+/// The factor for last step's accumulated impulses (per substep, so they scale with the substep length h:
+/// dtRatio times old / new substep count), or 0 without warm starting. Records this step's substep count.
+inline float WarmStartScale(JointSim* s, const StepContext* context) {
+    const float scale =
+        context->enableWarmStarting ? context->dtRatio * float(s->subStepCount) / float(context->subStepCount) : 0.0f;
+    s->subStepCount = context->subStepCount;
+    return scale;
 }
 
 /// Point part: K = J M^-1 J^T of C = pB - pA, the 2x2 matrix
 ///   [mA + mB + iA rA.y^2 + iB rB.y^2,   -iA rA.x rA.y - iB rB.x rB.y]
 ///   [-iA rA.x rA.y - iB rB.x rB.y,       mA + mB + iA rA.x^2 + iB rB.x^2].
+inline Mat22 PointMass(float mA, float mB, float iA, float iB, const Vec2& rA, const Vec2& rB) {
+    const float m = mA + mB;
+    const float k12 = -iA * rA.x * rA.y - iB * rB.x * rB.y;
+    return Mat22(m + iA * rA.y * rA.y + iB * rB.y * rB.y, k12, k12, m + iA * rA.x * rA.x + iB * rB.x * rB.x);
+}
 inline Mat22 PointMass(const BodyPair& p, const Vec2& rA, const Vec2& rB) {
-    const float m = p.mA + p.mB;
-    const float k12 = -p.iA * rA.x * rA.y - p.iB * rB.x * rB.y;
-    return Mat22(m + p.iA * rA.y * rA.y + p.iB * rB.y * rB.y, k12, k12, m + p.iA * rA.x * rA.x + p.iB * rB.x * rB.x);
+    return PointMass(p.mA, p.mB, p.iA, p.iB, rA, rB);
 }
 
-/// Point and angle parts together (revolute with limit, weld): the 3x3 K of (pB - pA, aB - aA).
+/// Point and angle parts together (weld): the 3x3 K of (pB - pA, aB - aA).
 inline Mat33 PointAngleMass(const BodyPair& p, const Vec2& rA, const Vec2& rB) {
     const Mat22 k = PointMass(p, rA, rB);
     const float k13 = -rA.y * p.iA - rB.y * p.iB;
@@ -85,6 +123,47 @@ inline Mat33 PointAngleMass(const BodyPair& p, const Vec2& rA, const Vec2& rB) {
 /// 1 / k, or 0 when k is 0 (a row with no mobility, e.g. between two static bodies).
 inline float SafeInverse(float k) {
     return k > 0.0f ? 1.0f / k : 0.0f;
+}
+
+/// How one row is solved in this pass (see the top of this file).
+struct RowScales {
+    float bias = 0.0f;         ///< velocity bias (m/s or rad/s)
+    float massScale = 1.0f;    ///< (1)
+    float impulseScale = 0.0f; ///< (1)
+};
+
+/// A rigid row of error C: the joint softness while solving with bias, rigid and unbiased when relaxing.
+inline RowScales RigidRow(float C, const Softness& soft, bool useBias) {
+    if (!useBias) return RowScales{};
+    return RowScales{soft.biasRate * C, soft.massScale, soft.impulseScale};
+}
+/// A spring of error C: its own softness in both passes.
+inline RowScales SpringRow(float C, const Softness& spring) {
+    return RowScales{spring.biasRate * C, spring.massScale, spring.impulseScale};
+}
+/// A one-sided row that wants C >= 0: speculative while C > 0, soft when violated (with bias), rigid relaxing.
+inline RowScales LimitRow(float C, const Softness& soft, bool useBias, float inv_h) {
+    if (C > 0.0f) return RowScales{C * inv_h, 1.0f, 0.0f};
+    return RigidRow(C, soft, useBias);
+}
+
+/// The impulse of a one-row constraint of effective mass `mass` (1 / K).
+inline float RowImpulse(float mass, float Cdot, const RowScales& r, float accumulated) {
+    return -r.massScale * mass * (Cdot + r.bias) - r.impulseScale * accumulated;
+}
+
+/// The point part's impulse: -massScale K^-1 (Cdot + bias) - impulseScale accumulated, for the error C.
+inline Vec2 PointImpulse(const Mat22& K, const Vec2& Cdot, const Vec2& C, const Softness& soft, bool useBias,
+                         const Vec2& accumulated) {
+    Vec2 bias(0.0f, 0.0f);
+    float massScale = 1.0f, impulseScale = 0.0f;
+    if (useBias) {
+        bias = soft.biasRate * C;
+        massScale = soft.massScale;
+        impulseScale = soft.impulseScale;
+    }
+    const Vec2 b = K.Solve(Cdot + bias);
+    return -massScale * b - impulseScale * accumulated;
 }
 
 /// Axis part: one row along a world direction n with lever arms. For a direction fixed in A, crossA is
@@ -107,65 +186,11 @@ struct AxisRow {
         p.B->v += p.mB * P;
         p.B->w += p.iB * impulse * crossB;
     }
-    /// The position-phase counterpart of Apply.
-    void Correct(const BodyPair& p, float impulse) const {
-        const Vec2 P = impulse * n;
-        p.A->c -= p.mA * P;
-        p.A->a -= p.iA * impulse * crossA;
-        p.B->c += p.mB * P;
-        p.B->a += p.iB * impulse * crossB;
-    }
 };
 
 /// A row along direction n fixed in body A (prismatic, wheel): d = pB - pA, crossA = cross(d + rA, n).
 inline AxisRow AxisFixedInA(const Vec2& n, const Vec2& d, const Vec2& rA, const Vec2& rB) {
-    AxisRow row;
-    row.n = n;
-    row.crossA = Cross(d + rA, n);
-    row.crossB = Cross(rB, n);
-    return row;
-}
-
-/// Soft part (Box2D 2.2's soft constraints, Erin Catto's "Soft Constraints"): a spring of natural frequency
-/// f (Hz) and damping ratio zeta on a row of effective mass m gives, over a step h,
-///   k = m w^2, c = 2 m zeta w (w = 2 pi f),   gamma = 1 / (h (c + h k)),   bias = C h k gamma,
-/// and the row's impulse becomes -(K + gamma)^-1 (Cdot + bias + gamma * accumulated). gamma = 0, bias = 0 is
-/// the rigid row (frequency 0 means rigid).
-struct SoftRow {
-    float gamma = 0.0f;
-    float bias = 0.0f;
-};
-
-inline SoftRow SoftSpring(float mass, float frequencyHz, float dampingRatio, float C, float h) {
-    SoftRow soft;
-    if (frequencyHz <= 0.0f || mass <= 0.0f) return soft;
-    const float omega = 2.0f * pi * frequencyHz;
-    const float damping = 2.0f * mass * dampingRatio * omega;
-    const float stiffness = mass * omega * omega;
-    const float g = h * (damping + h * stiffness);
-    soft.gamma = g > 0.0f ? 1.0f / g : 0.0f;
-    soft.bias = C * h * stiffness * soft.gamma;
-    return soft;
-}
-
-/// Which side of a limit a joint is on (Box2D 2.x's LimitState).
-enum LimitState { e_inactiveLimit, e_atLowerLimit, e_atUpperLimit, e_equalLimits };
-
-/// Evaluates a limit on value in [lower, upper]; resets the accumulated limit impulse when the state changes
-/// (an impulse pushing off one stop must not warm start the other).
-inline LimitState EvaluateLimit(float value, float lower, float upper, float equalTolerance, LimitState previous,
-                                float* impulse) {
-    if (Abs(upper - lower) < equalTolerance) return e_equalLimits;
-    if (value <= lower) {
-        if (previous != e_atLowerLimit) *impulse = 0.0f;
-        return e_atLowerLimit;
-    }
-    if (value >= upper) {
-        if (previous != e_atUpperLimit) *impulse = 0.0f;
-        return e_atUpperLimit;
-    }
-    *impulse = 0.0f;
-    return e_inactiveLimit;
+    return AxisRow{n, Cross(d + rA, n), Cross(rB, n)};
 }
 
 /// Adds impulse to *accumulated keeping it in [low, high]; returns the impulse actually applied (motors,
@@ -175,8 +200,12 @@ inline float ClampAccumulated(float* accumulated, float impulse, float low, floa
     *accumulated = Clamp(old + impulse, low, high);
     return *accumulated - old;
 }
+/// The one-sided case: the accumulated impulse stays >= 0.
+inline float ClampPositive(float* accumulated, float impulse) {
+    return ClampAccumulated(accumulated, impulse, 0.0f, FLT_MAX);
+}
 
-/// The same for a 2D impulse whose length is capped at maxLength (friction and mouse joints).
+/// The same for a 2D impulse whose length is capped at maxLength (friction, mouse and motor joints).
 inline Vec2 ClampAccumulated(Vec2* accumulated, const Vec2& impulse, float maxLength) {
     const Vec2 old = *accumulated;
     *accumulated += impulse;

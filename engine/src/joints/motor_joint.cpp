@@ -1,14 +1,18 @@
-// The motor joint (Section 6.6; Box2D 2.3's motor joint): drives B's pose relative to A to an offset.
+// The motor joint (Section 6.6; Box2D 2.3's motor joint): drives B's pose relative to A to an offset, in the soft
+// step.
 //
 // Derivation. With rA = -localCenterA and rB = -localCenterB turned to the world (the bodies' origins):
-//   linear error  e = cB + rB - cA - rA - R(aA) linearOffset
-//   angular error f = aB - aA - angularOffset
-//   Cdot_lin = vB + wB x rB - vA - wA x rA + (beta / h) e    (point part, K the point mass)
-//   Cdot_ang = wB - wA + (beta / h) f                          (angle part, K = iA + iB)
-// with beta the correction factor: each step removes beta of the error through velocity, not position (there is
-// no position phase), with the accumulated impulses capped at h maxForce and h maxTorque.
+//   linear error  e = cB + rB - cA - rA - R(aA) linearOffset = (dpB - dpA) + (rB - rA) + deltaCenter
+//                     - Rotate(dqA, offset at the step start)
+//   angular error f = aB - aA - angularOffset = deltaAngle + angle(dqA^T dqB)
+//   Cdot_lin = vB + wB x rB - vA - wA x rA + (beta / dt) e    (point part, K the point mass)
+//   Cdot_ang = wB - wA + (beta / dt) f                          (angle part, K = iA + iB)
+// with beta the correction factor: each step removes about beta of the error, through velocity (the bias only
+// while solving with bias; the relax pass drives the relative velocity alone), with the accumulated impulses
+// capped at h maxForce and h maxTorque per substep.
 #include "tumble/motor_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -48,11 +52,12 @@ Vec2 MotorJoint::GetAnchorA() const {
 Vec2 MotorJoint::GetAnchorB() const {
     return m_bodyB->GetPosition();
 }
+// The impulses are per substep: times the substep count they are the step's.
 Vec2 MotorJoint::GetReactionForce(float inv_dt) const {
-    return inv_dt * m_linearImpulse;
+    return (inv_dt * float(m_sim->subStepCount)) * m_linearImpulse;
 }
 float MotorJoint::GetReactionTorque(float inv_dt) const {
-    return inv_dt * m_angularImpulse;
+    return inv_dt * float(m_sim->subStepCount) * m_angularImpulse;
 }
 void MotorJoint::SetLinearOffset(const Vec2& linearOffset) {
     if (!CheckFinite("MotorJoint::SetLinearOffset", "linearOffset", linearOffset)) return;
@@ -86,49 +91,44 @@ void MotorJoint::SetCorrectionFactor(float factor) {
     m_correctionFactor = factor;
 }
 
-void MotorJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    const Rot qA(p.A->a);
-    m_rA = Mul(qA, -m_localCenterA);
-    m_rB = LeverArm(p.B->a, Vec2(0.0f, 0.0f), m_localCenterB);
-    m_linearMass = PointMass(p, m_rA, m_rB).GetInverse();
-    m_angularMass = SafeInverse(p.iA + p.iB);
-    m_linearError = p.B->c + m_rB - p.A->c - m_rA - Mul(qA, m_linearOffset);
-    m_angularError = p.B->a - p.A->a - m_angularOffset;
-    if (!data.step.warmStarting) {
-        m_linearImpulse.SetZero();
-        m_angularImpulse = 0.0f;
-    }
+void JointSolver::Prepare(MotorJoint* j, StepContext* context) {
+    MotorSim* s = Sim<MotorSim>(j);
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, Vec2(), Vec2()); // the anchors are the bodies' origins
+    s->linearOffset = Mul(a.q, j->m_linearOffset);
+    s->deltaAngle = b.angle - a.angle - j->m_angularOffset;
+    s->angularMass = SafeInverse(s->iA + s->iB);
+    const float scale = WarmStartScale(s, context);
+    j->m_linearImpulse *= scale;
+    j->m_angularImpulse *= scale;
 }
 
-void MotorJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_linearImpulse *= data.step.dtRatio;
-    m_angularImpulse *= data.step.dtRatio;
-    p.ApplyImpulse(m_rA, m_rB, m_linearImpulse, m_angularImpulse);
+void JointSolver::WarmStart(MotorJoint* j, StepContext* context) {
+    const MotorSim& s = *Sim<MotorSim>(j);
+    const BodyPair p(context, s);
+    p.ApplyImpulse(p.AnchorA(s), p.AnchorB(s), j->m_linearImpulse, j->m_angularImpulse);
 }
 
-void MotorJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const float h = data.step.dt;
-    const float beta = data.step.inv_dt * m_correctionFactor;
+void JointSolver::Solve(MotorJoint* j, StepContext* context, bool useBias) {
+    const MotorSim& s = *Sim<MotorSim>(j);
+    const BodyPair p(context, s);
+    const float h = context->h;
+    const float beta = useBias ? context->inv_dt * j->m_correctionFactor : 0.0f;
     {
-        const float Cdot = p.B->w - p.A->w + beta * m_angularError;
-        const float maxImpulse = h * m_maxTorque;
-        p.ApplyAngular(ClampAccumulated(&m_angularImpulse, -m_angularMass * Cdot, -maxImpulse, maxImpulse));
+        const float C = s.deltaAngle + p.DeltaAngle();
+        const float Cdot = p.B->w - p.A->w + beta * C;
+        const float maxImpulse = h * j->m_maxTorque;
+        p.ApplyAngular(ClampAccumulated(&j->m_angularImpulse, -s.angularMass * Cdot, -maxImpulse, maxImpulse));
     }
     {
-        const Vec2 Cdot = p.RelativeVelocity(m_rA, m_rB) + beta * m_linearError;
-        const Vec2 impulse = ClampAccumulated(&m_linearImpulse, -Mul(m_linearMass, Cdot), h * m_maxForce);
-        p.ApplyImpulse(m_rA, m_rB, impulse);
+        const Vec2 rA = p.AnchorA(s);
+        const Vec2 rB = p.AnchorB(s);
+        const Vec2 C = p.Separation(s, rA, rB) - Mul(p.A->dq, s.linearOffset);
+        const Vec2 Cdot = p.RelativeVelocity(rA, rB) + beta * C;
+        const Vec2 raw = -PointMass(p, rA, rB).Solve(Cdot);
+        p.ApplyImpulse(rA, rB, ClampAccumulated(&j->m_linearImpulse, raw, h * j->m_maxForce));
     }
-}
-
-bool MotorJoint::SolvePositionConstraints(const SolverData& data) {
-    (void)data;
-    return true;
 }
 
 } // namespace tumble

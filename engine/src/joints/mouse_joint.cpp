@@ -1,14 +1,17 @@
-// The mouse joint (Section 6.6): a soft point-to-target spring on body B.
+// The mouse joint (Section 6.6): a soft point-to-target spring on body B, in the soft step.
 //
-// Derivation. pB = cB + rB, target t:
+// Derivation. pB = cB + rB, target t, and now pB - t = (cB0 - t) + dpB + rB:
 //   C    = pB - t,   Cdot = vB + wB x rB,   J = [I, skew(rB)] (body B only)
-//   K    = [mB + iB rB.y^2, -iB rB.x rB.y; -iB rB.x rB.y, mB + iB rB.x^2] + gamma I
-// with the soft part of joint_parts.h on body B's mass: gamma = 1 / (h (c + h k)), the bias C h k gamma.
-// impulse = -K^-1 (Cdot + bias + gamma accumulated), the accumulated impulse capped at h maxForce. Velocity
-// only: there is no position phase. The angular velocity is damped a little each step (x 0.98) so that a body
-// swung by its corner settles, as Box2D does.
+//   K    = [mB + iB rB.y^2, -iB rB.x rB.y; -iB rB.x rB.y, mB + iB rB.x^2]
+// A spring of the user's frequencyHz and dampingRatio (MakeSoft) in both passes:
+//   impulse = -massScale K^-1 (Cdot + biasRate C) - impulseScale accumulated,
+// the accumulated impulse's length capped at h maxForce. The angular velocity is damped a little (x 0.98 per
+// step, spread over the substeps) so that a body swung by its corner settles, as Box2D does.
 #include "tumble/mouse_joint.h"
 
+#include <cmath>
+
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -40,8 +43,9 @@ Vec2 MouseJoint::GetAnchorA() const {
 Vec2 MouseJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulse is per substep: times the substep count it is the step's.
 Vec2 MouseJoint::GetReactionForce(float inv_dt) const {
-    return inv_dt * m_impulse;
+    return (inv_dt * float(m_sim->subStepCount)) * m_impulse;
 }
 float MouseJoint::GetReactionTorque(float inv_dt) const {
     (void)inv_dt;
@@ -73,43 +77,38 @@ void MouseJoint::ShiftOrigin(const Vec2& newOrigin) {
     m_targetA -= newOrigin;
 }
 
-void MouseJoint::InitVelocityConstraints(const SolverData& data) {
-    SolverBody& B = data.bodies[m_indexB];
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rB = LeverArm(B.a, m_localAnchorB, m_localCenterB);
-    const float mass = SafeInverse(B.invMass);
-    const Vec2 C = B.c + m_rB - m_targetA;
-    // The soft part with C = 1 gives the bias factor h k gamma; times C it is the bias velocity.
-    const SoftRow soft = SoftSpring(mass, m_frequencyHz, m_dampingRatio, 1.0f, data.step.dt);
-    m_gamma = soft.gamma;
-    m_C = soft.bias * C;
-    const float mB = B.invMass, iB = B.invI;
-    Mat22 K(mB + iB * m_rB.y * m_rB.y + m_gamma, -iB * m_rB.x * m_rB.y, -iB * m_rB.x * m_rB.y,
-            mB + iB * m_rB.x * m_rB.x + m_gamma);
-    m_mass = K.GetInverse();
-    B.w *= 0.98f;
-    if (!data.step.warmStarting) m_impulse.SetZero();
+void JointSolver::Prepare(MouseJoint* j, StepContext* context) {
+    MouseSim* s = Sim<MouseSim>(j);
+    const SolverBodyRef a; // the target is fixed: body A takes no part
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, Vec2(), j->m_localAnchorB);
+    s->targetToB = b.center - j->m_targetA;
+    s->spring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    s->angularDamping = std::pow(0.98f, 1.0f / float(context->subStepCount));
+    j->m_impulse *= WarmStartScale(s, context);
 }
 
-void MouseJoint::WarmStart(const SolverData& data) {
-    SolverBody& B = data.bodies[m_indexB];
-    m_impulse *= data.step.dtRatio;
-    B.v += B.invMass * m_impulse;
-    B.w += B.invI * Cross(m_rB, m_impulse);
+void JointSolver::WarmStart(MouseJoint* j, StepContext* context) {
+    const MouseSim& s = *Sim<MouseSim>(j);
+    const BodyPair p(context, s);
+    p.B->w *= s.angularDamping;
+    const Vec2 rB = p.AnchorB(s);
+    p.B->v += p.mB * j->m_impulse;
+    p.B->w += p.iB * Cross(rB, j->m_impulse);
 }
 
-void MouseJoint::SolveVelocityConstraints(const SolverData& data) {
-    SolverBody& B = data.bodies[m_indexB];
-    const Vec2 Cdot = B.v + Cross(B.w, m_rB);
-    const Vec2 raw = Mul(m_mass, -(Cdot + m_C + m_gamma * m_impulse));
-    const Vec2 impulse = ClampAccumulated(&m_impulse, raw, data.step.dt * m_maxForce);
-    B.v += B.invMass * impulse;
-    B.w += B.invI * Cross(m_rB, impulse);
-}
-
-bool MouseJoint::SolvePositionConstraints(const SolverData& data) {
-    (void)data;
-    return true;
+void JointSolver::Solve(MouseJoint* j, StepContext* context, bool useBias) {
+    (void)useBias; // a spring: the same in both passes
+    const MouseSim& s = *Sim<MouseSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rB = p.AnchorB(s);
+    const Vec2 C = s.targetToB + p.B->dp + rB;
+    const Vec2 Cdot = p.B->v + Cross(p.B->w, rB);
+    const Vec2 b = PointMass(0.0f, p.mB, 0.0f, p.iB, Vec2(), rB).Solve(Cdot + s.spring.biasRate * C);
+    const Vec2 raw = -s.spring.massScale * b - s.spring.impulseScale * j->m_impulse;
+    const Vec2 impulse = ClampAccumulated(&j->m_impulse, raw, context->h * j->m_maxForce);
+    p.B->v += p.mB * impulse;
+    p.B->w += p.iB * Cross(rB, impulse);
 }
 
 } // namespace tumble

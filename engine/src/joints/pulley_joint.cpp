@@ -1,15 +1,17 @@
-// The pulley joint (Section 6.6).
+// The pulley joint (Section 6.6), in the soft step.
 //
-// Derivation. Ropes from the fixed points gA, gB to the anchors pA = cA + rA, pB = cB + rB, unit directions
+// Derivation. Ropes from the fixed points gA, gB to the anchors pA = cA + rA, pB = cB + rB (now:
+// pA - gA = (cA0 - gA) + dpA + rA, cA0 the centre at the step start), unit directions
 // uA = (pA - gA) / |pA - gA|, uB likewise:
 //   C    = constant - |pA - gA| - ratio |pB - gB|,  constant = lengthA + ratio lengthB
 //   Cdot = -uA . (vA + wA x rA) - ratio uB . (vB + wB x rB)
 //   J    = [-uA, -(rA x uA), -ratio uB, -ratio (rB x uB)]
 //   K    = mA + iA (rA x uA)^2 + ratio^2 (mB + iB (rB x uB)^2)
 // impulse = -Cdot / K gives body A the impulse -impulse uA and body B -ratio impulse uB (a positive impulse is a
-// rope tension). The position phase removes C the same way.
+// rope tension). A rigid row: the joint softness with bias, rigid when relaxing.
 #include "tumble/pulley_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -65,8 +67,11 @@ Vec2 PulleyJoint::GetAnchorA() const {
 Vec2 PulleyJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulse is per substep: times the substep count it is the step's; along rope B as it is now.
 Vec2 PulleyJoint::GetReactionForce(float inv_dt) const {
-    return (-inv_dt * m_ratio * m_impulse) * m_uB;
+    Vec2 uB = GetAnchorB() - m_groundAnchorB;
+    if (uB.Normalize() <= minRopeLength) return Vec2(0.0f, 0.0f);
+    return (-inv_dt * float(m_sim->subStepCount) * m_ratio * m_impulse) * uB;
 }
 float PulleyJoint::GetReactionTorque(float inv_dt) const {
     (void)inv_dt;
@@ -101,66 +106,61 @@ Vec2 RopeDirection(const Vec2& anchor, const Vec2& ground, float* length) {
 
 } // namespace
 
-void PulleyJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
+void JointSolver::Prepare(PulleyJoint* j, StepContext* context) {
+    PulleySim* s = Sim<PulleySim>(j);
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, j->m_localAnchorA, j->m_localAnchorB);
+    s->groundToA = a.center - j->m_groundAnchorA;
+    s->groundToB = b.center - j->m_groundAnchorB;
+    j->m_impulse *= WarmStartScale(s, context);
+}
+
+namespace {
+
+// The two ropes now: lever arms, directions and lengths.
+struct Ropes {
+    Vec2 rA, rB, uA, uB;
     float lengthA = 0.0f, lengthB = 0.0f;
-    m_uA = RopeDirection(p.A->c + m_rA, m_groundAnchorA, &lengthA);
-    m_uB = RopeDirection(p.B->c + m_rB, m_groundAnchorB, &lengthB);
-    const float ruA = Cross(m_rA, m_uA);
-    const float ruB = Cross(m_rB, m_uB);
-    m_mass = SafeInverse(p.mA + p.iA * ruA * ruA + m_ratio * m_ratio * (p.mB + p.iB * ruB * ruB));
-    if (!data.step.warmStarting) m_impulse = 0.0f;
+
+    Ropes(const BodyPair& p, const PulleySim& s)
+        : rA(p.AnchorA(s)), rB(p.AnchorB(s)), uA(RopeDirection(s.groundToA + p.A->dp + rA, Vec2(), &lengthA)),
+          uB(RopeDirection(s.groundToB + p.B->dp + rB, Vec2(), &lengthB)) {}
+
+    // A positive impulse is tension: it pulls both bodies towards their pulleys.
+    void Apply(const BodyPair& p, float ratio, float impulse) const {
+        const Vec2 PA = -impulse * uA;
+        const Vec2 PB = (-ratio * impulse) * uB;
+        p.A->v += p.mA * PA;
+        p.A->w += p.iA * Cross(rA, PA);
+        p.B->v += p.mB * PB;
+        p.B->w += p.iB * Cross(rB, PB);
+    }
+};
+
+} // namespace
+
+void JointSolver::WarmStart(PulleyJoint* j, StepContext* context) {
+    const PulleySim& s = *Sim<PulleySim>(j);
+    const BodyPair p(context, s);
+    Ropes(p, s).Apply(p, j->m_ratio, j->m_impulse);
 }
 
-void PulleyJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_impulse *= data.step.dtRatio;
-    const Vec2 PA = -m_impulse * m_uA;
-    const Vec2 PB = (-m_ratio * m_impulse) * m_uB;
-    p.A->v += p.mA * PA;
-    p.A->w += p.iA * Cross(m_rA, PA);
-    p.B->v += p.mB * PB;
-    p.B->w += p.iB * Cross(m_rB, PB);
-}
-
-void PulleyJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Vec2 vpA = p.A->v + Cross(p.A->w, m_rA);
-    const Vec2 vpB = p.B->v + Cross(p.B->w, m_rB);
-    const float Cdot = -Dot(m_uA, vpA) - m_ratio * Dot(m_uB, vpB);
-    const float impulse = -m_mass * Cdot;
-    m_impulse += impulse;
-    const Vec2 PA = -impulse * m_uA;
-    const Vec2 PB = (-m_ratio * impulse) * m_uB;
-    p.A->v += p.mA * PA;
-    p.A->w += p.iA * Cross(m_rA, PA);
-    p.B->v += p.mB * PB;
-    p.B->w += p.iB * Cross(m_rB, PB);
-}
-
-bool PulleyJoint::SolvePositionConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Vec2 rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    float lengthA = 0.0f, lengthB = 0.0f;
-    const Vec2 uA = RopeDirection(p.A->c + rA, m_groundAnchorA, &lengthA);
-    const Vec2 uB = RopeDirection(p.B->c + rB, m_groundAnchorB, &lengthB);
-    const float ruA = Cross(rA, uA);
-    const float ruB = Cross(rB, uB);
-    const float mass = SafeInverse(p.mA + p.iA * ruA * ruA + m_ratio * m_ratio * (p.mB + p.iB * ruB * ruB));
-    const float C = m_constant - lengthA - m_ratio * lengthB;
-    const float impulse = -mass * C;
-    const Vec2 PA = -impulse * uA;
-    const Vec2 PB = (-m_ratio * impulse) * uB;
-    p.A->c += p.mA * PA;
-    p.A->a += p.iA * Cross(rA, PA);
-    p.B->c += p.mB * PB;
-    p.B->a += p.iB * Cross(rB, PB);
-    return Abs(C) < linearSlop;
+void JointSolver::Solve(PulleyJoint* j, StepContext* context, bool useBias) {
+    const PulleySim& s = *Sim<PulleySim>(j);
+    const BodyPair p(context, s);
+    const Ropes ropes(p, s);
+    const float ratio = j->m_ratio;
+    const float ruA = Cross(ropes.rA, ropes.uA);
+    const float ruB = Cross(ropes.rB, ropes.uB);
+    const float mass = SafeInverse(p.mA + p.iA * ruA * ruA + ratio * ratio * (p.mB + p.iB * ruB * ruB));
+    const Vec2 vpA = p.A->v + Cross(p.A->w, ropes.rA);
+    const Vec2 vpB = p.B->v + Cross(p.B->w, ropes.rB);
+    const float Cdot = -Dot(ropes.uA, vpA) - ratio * Dot(ropes.uB, vpB);
+    const float C = j->m_constant - ropes.lengthA - ratio * ropes.lengthB;
+    const float impulse = RowImpulse(mass, Cdot, RigidRow(C, context->jointSoftness, useBias), j->m_impulse);
+    j->m_impulse += impulse;
+    ropes.Apply(p, ratio, impulse);
 }
 
 } // namespace tumble

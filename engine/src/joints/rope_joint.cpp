@@ -1,14 +1,16 @@
-// The rope joint (Section 6.6, Box2D 2.2): a one-sided distance constraint.
+// The rope joint (Section 6.6, Box2D 2.2): a one-sided distance constraint, in the soft step.
 //
-// Derivation. d = pB - pA, u = d / |d|:
-//   C    = |d| - maxLength <= 0
-//   Cdot = u . (vB + wB x rB - vA - wA x rA),   J = [-u, -(rA x u), u, rB x u]
-//   K    = mA + iA (rA x u)^2 + mB + iB (rB x u)^2
-// The accumulated impulse is clamped to <= 0 (a rope only pulls). While slack (C < 0) the row is predictive:
-// Cdot + C / h lets the bodies close the gap this step but never overshoot it, so a rope that becomes taut
-// mid-step stops at maxLength without a jerk. The position phase only shortens (C clamped to [0, maxCorrection]).
+// Derivation. d = pB - pA = (dpB - dpA) + (rB - rA) + deltaCenter, u = d / |d|:
+//   C    = maxLength - |d| >= 0
+//   Cdot = -u . (vB + wB x rB - vA - wA x rA),   J = [u, rA x u, -u, -(rB x u)]
+//   K    = mA + iA (rA x u)^2 + mB + iB (rB x u)^2   (at the step start: axialMass = 1 / K)
+// A one-sided limit row of joint_parts.h: while slack it is speculative (bias C / h lets the bodies close the gap
+// within the substep but never overshoot it, so a rope that becomes taut mid-step stops at maxLength without a
+// jerk); when stretched, the joint softness pulls it back while solving with bias. The accumulated tension
+// stays >= 0 (a rope only pulls); m_impulse keeps Box2D's sign, along u, so <= 0.
 #include "tumble/rope_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -32,8 +34,11 @@ Vec2 RopeJoint::GetAnchorA() const {
 Vec2 RopeJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulse is per substep: times the substep count it is the step's; along the rope as it is now.
 Vec2 RopeJoint::GetReactionForce(float inv_dt) const {
-    return (inv_dt * m_impulse) * m_u;
+    Vec2 u = GetAnchorB() - GetAnchorA();
+    if (u.Normalize() <= linearSlop) return Vec2(0.0f, 0.0f);
+    return (inv_dt * float(m_sim->subStepCount) * m_impulse) * u;
 }
 float RopeJoint::GetReactionTorque(float inv_dt) const {
     (void)inv_dt;
@@ -44,54 +49,52 @@ void RopeJoint::SetMaxLength(float length) {
     m_maxLength = length;
 }
 
-void RopeJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    m_u = p.B->c + m_rB - p.A->c - m_rA;
-    m_length = m_u.Length();
-    m_taut = m_length - m_maxLength > -linearSlop; // at the stop (the solver holds it a hair inside)
-    if (m_length > linearSlop) {
-        m_u *= 1.0f / m_length;
-    } else {
-        m_u.SetZero();
-        m_mass = 0.0f;
-        m_impulse = 0.0f;
-        return;
-    }
-    const AxisRow row{m_u, Cross(m_rA, m_u), Cross(m_rB, m_u)};
-    m_mass = SafeInverse(row.InverseMass(p));
-    if (!data.step.warmStarting) m_impulse = 0.0f;
+namespace {
+
+// The rope's direction and length now; no direction (and so no impulse) for anchors closer than linearSlop.
+Vec2 RopeDirection(const Vec2& d, float* length) {
+    Vec2 u = d;
+    *length = u.Normalize();
+    return *length > linearSlop ? u : Vec2(0.0f, 0.0f);
 }
 
-void RopeJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_impulse *= data.step.dtRatio;
-    p.ApplyImpulse(m_rA, m_rB, m_impulse * m_u);
+} // namespace
+
+void JointSolver::Prepare(RopeJoint* j, StepContext* context) {
+    RopeSim* s = Sim<RopeSim>(j);
+    PrepareBase(s, GetSolverBodyRef(j->m_bodyA), GetSolverBodyRef(j->m_bodyB), j->m_localAnchorA, j->m_localAnchorB);
+    float length = 0.0f;
+    const Vec2 u = RopeDirection(s->deltaCenter + s->frameB - s->frameA, &length);
+    j->m_taut = length - j->m_maxLength > -linearSlop;
+    const float crA = Cross(s->frameA, u);
+    const float crB = Cross(s->frameB, u);
+    s->axialMass = SafeInverse(s->mA + s->mB + s->iA * crA * crA + s->iB * crB * crB);
+    j->m_impulse *= WarmStartScale(s, context);
 }
 
-void RopeJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const float C = m_length - m_maxLength;
-    float Cdot = Dot(m_u, p.RelativeVelocity(m_rA, m_rB));
-    if (C < 0.0f) Cdot += data.step.inv_dt * C; // slack: predictive
-    const float impulse = ClampAccumulated(&m_impulse, -m_mass * Cdot, -3.4e38f, 0.0f);
-    p.ApplyImpulse(m_rA, m_rB, impulse * m_u);
+void JointSolver::WarmStart(RopeJoint* j, StepContext* context) {
+    const RopeSim& s = *Sim<RopeSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    float length = 0.0f;
+    const Vec2 u = RopeDirection(p.Separation(s, rA, rB), &length);
+    p.ApplyImpulse(rA, rB, j->m_impulse * u);
 }
 
-bool RopeJoint::SolvePositionConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Vec2 rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    Vec2 u = p.B->c + rB - p.A->c - rA;
-    const float length = u.Normalize();
-    const float C = Clamp(length - m_maxLength, 0.0f, maxLinearCorrection);
-    const AxisRow row{u, Cross(rA, u), Cross(rB, u)};
-    const float impulse = -SafeInverse(row.InverseMass(p)) * C;
-    p.ApplyCorrection(rA, rB, impulse * u);
-    return length - m_maxLength < linearSlop;
+void JointSolver::Solve(RopeJoint* j, StepContext* context, bool useBias) {
+    const RopeSim& s = *Sim<RopeSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    float length = 0.0f;
+    const Vec2 u = RopeDirection(p.Separation(s, rA, rB), &length);
+    const RowScales r = LimitRow(j->m_maxLength - length, context->jointSoftness, useBias, context->inv_h);
+    float tension = -j->m_impulse;
+    const float impulse = RowImpulse(s.axialMass, -Dot(u, p.RelativeVelocity(rA, rB)), r, tension);
+    const float applied = ClampPositive(&tension, impulse);
+    j->m_impulse = -tension;
+    p.ApplyImpulse(rA, rB, -applied * u);
 }
 
 } // namespace tumble

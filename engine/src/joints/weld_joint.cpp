@@ -1,15 +1,16 @@
-// The weld joint (Section 6.6), rigid or with a soft angle.
+// The weld joint (Section 6.6), rigid or with a soft angle, in the soft step.
 //
 // Derivation. Point part and angle part together, as the revolute joint's:
-//   C1 = pB - pA,              Cdot1 = vB + wB x rB - vA - wA x rA
-//   C2 = aB - aA - reference,  Cdot2 = wB - wA
+//   C1 = pB - pA = (dpB - dpA) + (rB - rA) + deltaCenter,   Cdot1 = vB + wB x rB - vA - wA x rA
+//   C2 = aB - aA - reference = deltaAngle + angle(dqA^T dqB),   Cdot2 = wB - wA
 //   K  = the 3x3 PointAngleMass of joint_parts.h
-// Rigid: impulse = -K^-1 Cdot (the symmetric 3x3 inverse, computed once per step; when both bodies have fixed
-// rotation the angle row is empty and the 2x2 block is used). Soft (frequencyHz > 0): the angle row becomes a
-// spring with the soft part on the effective mass 1 / (iA + iB), solved before the point rows, which use the
-// inverse of K's 2x2 block; only the point error is corrected in the position phase.
+// Rigid: the three rows solved together as one rigid block (the joint softness with bias, rigid when relaxing):
+// impulse = -massScale K^-1 (Cdot + biasRate C) - impulseScale accumulated; when both bodies have fixed rotation
+// the angle row is empty and the 2x2 point block is used. Soft (frequencyHz > 0): the angle row is a spring of
+// the user's frequency and damping ratio on the effective mass 1 / (iA + iB), solved before the point rows.
 #include "tumble/weld_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -44,11 +45,12 @@ Vec2 WeldJoint::GetAnchorA() const {
 Vec2 WeldJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulses are per substep: times the substep count they are the step's.
 Vec2 WeldJoint::GetReactionForce(float inv_dt) const {
-    return inv_dt * Vec2(m_impulse.x, m_impulse.y);
+    return (inv_dt * float(m_sim->subStepCount)) * Vec2(m_impulse.x, m_impulse.y);
 }
 float WeldJoint::GetReactionTorque(float inv_dt) const {
-    return inv_dt * m_impulse.z;
+    return inv_dt * float(m_sim->subStepCount) * m_impulse.z;
 }
 void WeldJoint::SetFrequency(float hz) {
     if (!CheckNonNegative("WeldJoint::SetFrequency", "frequencyHz", hz)) return;
@@ -59,82 +61,54 @@ void WeldJoint::SetDampingRatio(float ratio) {
     m_dampingRatio = ratio;
 }
 
-void WeldJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    m_rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    m_rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    const Mat33 K = PointAngleMass(p, m_rA, m_rB);
-    m_gamma = 0.0f;
-    m_bias = 0.0f;
-    if (m_frequencyHz > 0.0f) {
-        K.GetInverse22(&m_mass);
-        float invM = p.iA + p.iB;
-        const float C = p.B->a - p.A->a - m_referenceAngle;
-        const SoftRow soft = SoftSpring(SafeInverse(invM), m_frequencyHz, m_dampingRatio, C, data.step.dt);
-        m_gamma = soft.gamma;
-        m_bias = soft.bias;
-        invM += m_gamma;
-        m_mass.ez.z = SafeInverse(invM);
-    } else if (K.ez.z == 0.0f) {
-        K.GetInverse22(&m_mass);
-    } else {
-        K.GetSymInverse33(&m_mass);
-    }
-    if (!data.step.warmStarting) m_impulse.SetZero();
+void JointSolver::Prepare(WeldJoint* j, StepContext* context) {
+    WeldSim* s = Sim<WeldSim>(j);
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, j->m_localAnchorA, j->m_localAnchorB);
+    s->deltaAngle = b.angle - a.angle - j->m_referenceAngle;
+    s->axialMass = SafeInverse(s->iA + s->iB);
+    s->angularSpring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    j->m_impulse *= WarmStartScale(s, context);
 }
 
-void WeldJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_impulse *= data.step.dtRatio;
-    p.ApplyImpulse(m_rA, m_rB, Vec2(m_impulse.x, m_impulse.y), m_impulse.z);
+void JointSolver::WarmStart(WeldJoint* j, StepContext* context) {
+    const WeldSim& s = *Sim<WeldSim>(j);
+    const BodyPair p(context, s);
+    p.ApplyImpulse(p.AnchorA(s), p.AnchorB(s), Vec2(j->m_impulse.x, j->m_impulse.y), j->m_impulse.z);
 }
 
-void WeldJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    if (m_frequencyHz > 0.0f) {
-        const float Cdot2 = p.B->w - p.A->w;
-        const float impulse2 = -m_mass.ez.z * (Cdot2 + m_bias + m_gamma * m_impulse.z);
-        m_impulse.z += impulse2;
-        p.ApplyAngular(impulse2);
-
-        const Vec2 impulse1 = -Mul22(m_mass, p.RelativeVelocity(m_rA, m_rB));
-        m_impulse.x += impulse1.x;
-        m_impulse.y += impulse1.y;
-        p.ApplyImpulse(m_rA, m_rB, impulse1);
-    } else {
-        const Vec2 Cdot1 = p.RelativeVelocity(m_rA, m_rB);
-        const float Cdot2 = p.B->w - p.A->w;
-        const Vec3 impulse = -Mul(m_mass, Vec3(Cdot1.x, Cdot1.y, Cdot2));
-        m_impulse += impulse;
-        p.ApplyImpulse(m_rA, m_rB, Vec2(impulse.x, impulse.y), impulse.z);
+void JointSolver::Solve(WeldJoint* j, StepContext* context, bool useBias) {
+    const WeldSim& s = *Sim<WeldSim>(j);
+    const BodyPair p(context, s);
+    const float angle = s.deltaAngle + p.DeltaAngle();
+    const bool rigidAngle = j->m_frequencyHz <= 0.0f && s.axialMass > 0.0f;
+    if (!rigidAngle && s.axialMass > 0.0f) {
+        const float impulse =
+            RowImpulse(s.axialMass, p.B->w - p.A->w, SpringRow(angle, s.angularSpring), j->m_impulse.z);
+        j->m_impulse.z += impulse;
+        p.ApplyAngular(impulse);
     }
-}
 
-bool WeldJoint::SolvePositionConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Vec2 rA = LeverArm(p.A->a, m_localAnchorA, m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    const Mat33 K = PointAngleMass(p, rA, rB);
-    const Vec2 C1 = p.B->c + rB - p.A->c - rA;
-    const float positionError = C1.Length();
-    float angularError = 0.0f;
-    if (m_frequencyHz > 0.0f) {
-        p.ApplyCorrection(rA, rB, -K.Solve22(C1));
-    } else {
-        const float C2 = p.B->a - p.A->a - m_referenceAngle;
-        angularError = Abs(C2);
-        Vec3 impulse;
-        if (K.ez.z > 0.0f) {
-            impulse = -K.Solve33(Vec3(C1.x, C1.y, C2));
-        } else {
-            const Vec2 i2 = -K.Solve22(C1);
-            impulse = Vec3(i2.x, i2.y, 0.0f);
-        }
-        p.ApplyCorrection(rA, rB, Vec2(impulse.x, impulse.y), impulse.z);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    const Vec2 Cdot1 = p.RelativeVelocity(rA, rB);
+    const Vec2 C1 = p.Separation(s, rA, rB);
+    if (rigidAngle) {
+        const RowScales r = RigidRow(1.0f, context->jointSoftness, useBias); // r.bias is the bias rate here
+        const Vec3 Cdot(Cdot1.x, Cdot1.y, p.B->w - p.A->w);
+        const Vec3 C(C1.x, C1.y, angle);
+        const Vec3 b = PointAngleMass(p, rA, rB).Solve33(Cdot + r.bias * C);
+        const Vec3 impulse = -r.massScale * b - r.impulseScale * j->m_impulse;
+        j->m_impulse += impulse;
+        p.ApplyImpulse(rA, rB, Vec2(impulse.x, impulse.y), impulse.z);
+        return;
     }
-    return positionError <= linearSlop && angularError <= angularSlop;
+    const Vec2 accumulated(j->m_impulse.x, j->m_impulse.y);
+    const Vec2 impulse = PointImpulse(PointMass(p, rA, rB), Cdot1, C1, context->jointSoftness, useBias, accumulated);
+    j->m_impulse.x += impulse.x;
+    j->m_impulse.y += impulse.y;
+    p.ApplyImpulse(rA, rB, impulse);
 }
 
 } // namespace tumble

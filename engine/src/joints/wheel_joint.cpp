@@ -1,17 +1,20 @@
-// The wheel joint (Section 6.6, Box2D 2.2): point on a line with a suspension spring and a spin motor.
+// The wheel joint (Section 6.6, Box2D 2.2): point on a line with a suspension spring and a spin motor, in the
+// soft step.
 //
-// Derivation. d = pB - pA; the axis ax (suspension direction) and its perpendicular ay are fixed in A.
-// Line part (axis part along ay, rigid):
+// Derivation. d = pB - pA = (dpB - dpA) + (rB - rA) + deltaCenter; the axis ax (suspension direction) and its
+// perpendicular ay turn with A.
+// Line part (axis part along ay, a rigid row):
 //   C = ay . d,   Cdot = ay . (vB - vA) + sBy wB - sAy wA,   sAy = (d + rA) x ay, sBy = rB x ay
 //   K = mA + mB + iA sAy^2 + iB sBy^2
-// Spring part (axis part along ax, soft):
-//   C = ax . d,   Cdot = ax . (vB - vA) + sBx wB - sAx wA,   K + gamma with the soft part's gamma and bias
-// frequencyHz = 0 makes this row rigid (gamma = bias = 0, and the position phase corrects it too), so that
-// frequency 0 means rigid for every soft joint; Box2D 2.2 instead drops the row and leaves the axle free.
+// Spring part (axis part along ax): C = ax . d, Cdot = ax . (vB - vA) + sBx wB - sAx wA, with the suspension's
+// softness (frequencyHz, dampingRatio) in both passes. frequencyHz = 0 makes this row rigid (the joint softness
+// with bias, rigid when relaxing), so that frequency 0 means rigid for every soft joint; Box2D 2.2 instead drops
+// the row and leaves the axle free.
 // Motor part (angle part): Cdot = wB - wA - motorSpeed, K = iA + iB, accumulated impulse within
-// +/- h maxMotorTorque. The position phase corrects only the line part.
+// +/- h maxMotorTorque. Order: spring, motor, line.
 #include "tumble/wheel_joint.h"
 
+#include "joint_access.h"
 #include "joint_checks.h"
 #include "joint_parts.h"
 #include "tumble/body.h"
@@ -52,11 +55,17 @@ Vec2 WheelJoint::GetAnchorA() const {
 Vec2 WheelJoint::GetAnchorB() const {
     return m_bodyB->GetWorldPoint(m_localAnchorB);
 }
+// The impulses are per substep: times the substep count they are the step's.
 Vec2 WheelJoint::GetReactionForce(float inv_dt) const {
-    return inv_dt * (m_impulse * m_ay + m_springImpulse * m_ax);
+    const Vec2 ax = m_bodyA->GetWorldVector(m_localXAxisA);
+    const Vec2 ay = m_bodyA->GetWorldVector(m_localYAxisA);
+    return (inv_dt * float(m_sim->subStepCount)) * (m_impulse * ay + m_springImpulse * ax);
 }
 float WheelJoint::GetReactionTorque(float inv_dt) const {
-    return inv_dt * m_motorImpulse;
+    return inv_dt * float(m_sim->subStepCount) * m_motorImpulse;
+}
+float WheelJoint::GetMotorTorque(float inv_dt) const {
+    return inv_dt * float(m_sim->subStepCount) * m_motorImpulse;
 }
 float WheelJoint::GetJointTranslation() const {
     return Dot(GetAnchorB() - GetAnchorA(), m_bodyA->GetWorldVector(m_localXAxisA));
@@ -91,98 +100,67 @@ void WheelJoint::SetSpringDampingRatio(float ratio) {
     m_dampingRatio = ratio;
 }
 
-void WheelJoint::InitVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_localCenterA = m_bodyA->GetLocalCenter();
-    m_localCenterB = m_bodyB->GetLocalCenter();
-    const Rot qA(p.A->a);
-    const Vec2 rA = Mul(qA, m_localAnchorA - m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    const Vec2 d = p.B->c + rB - p.A->c - rA;
-
-    m_ay = Mul(qA, m_localYAxisA);
-    const AxisRow line = AxisFixedInA(m_ay, d, rA, rB);
-    m_sAy = line.crossA;
-    m_sBy = line.crossB;
-    m_mass = SafeInverse(line.InverseMass(p));
-
-    m_ax = Mul(qA, m_localXAxisA);
-    const AxisRow spring = AxisFixedInA(m_ax, d, rA, rB);
-    m_sAx = spring.crossA;
-    m_sBx = spring.crossB;
-    // frequencyHz = 0 is a rigid suspension (the axle held at the anchor, as a revolute joint): gamma = bias = 0.
-    const float invMass = spring.InverseMass(p);
-    const SoftRow soft = SoftSpring(SafeInverse(invMass), m_frequencyHz, m_dampingRatio, Dot(d, m_ax), data.step.dt);
-    m_gamma = soft.gamma;
-    m_bias = soft.bias;
-    m_springMass = SafeInverse(invMass + m_gamma);
-
-    if (m_enableMotor) {
-        m_motorMass = SafeInverse(p.iA + p.iB);
-    } else {
-        m_motorMass = 0.0f;
-        m_motorImpulse = 0.0f;
-    }
-    if (!data.step.warmStarting) {
-        m_impulse = 0.0f;
-        m_springImpulse = 0.0f;
-        m_motorImpulse = 0.0f;
-    }
+void JointSolver::Prepare(WheelJoint* j, StepContext* context) {
+    WheelSim* s = Sim<WheelSim>(j);
+    const SolverBodyRef a = GetSolverBodyRef(j->m_bodyA);
+    const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
+    PrepareBase(s, a, b, j->m_localAnchorA, j->m_localAnchorB);
+    s->axisA = Mul(a.q, j->m_localXAxisA);
+    const Vec2 d = s->deltaCenter + s->frameB - s->frameA;
+    const float a1 = Cross(d + s->frameA, s->axisA);
+    const float a2 = Cross(s->frameB, s->axisA);
+    s->axialMass = SafeInverse(s->mA + s->mB + s->iA * a1 * a1 + s->iB * a2 * a2);
+    s->motorMass = SafeInverse(s->iA + s->iB);
+    s->spring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    if (!j->m_enableMotor) j->m_motorImpulse = 0.0f;
+    const float scale = WarmStartScale(s, context);
+    j->m_impulse *= scale;
+    j->m_springImpulse *= scale;
+    j->m_motorImpulse *= scale;
 }
 
-void WheelJoint::WarmStart(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    m_impulse *= data.step.dtRatio;
-    m_springImpulse *= data.step.dtRatio;
-    m_motorImpulse *= data.step.dtRatio;
-    AxisRow{m_ay, m_sAy, m_sBy}.Apply(p, m_impulse);
-    AxisRow{m_ax, m_sAx, m_sBx}.Apply(p, m_springImpulse);
-    p.ApplyAngular(m_motorImpulse);
+void JointSolver::WarmStart(WheelJoint* j, StepContext* context) {
+    const WheelSim& s = *Sim<WheelSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    const Vec2 d = p.Separation(s, rA, rB);
+    const Vec2 ax = Mul(p.A->dq, s.axisA);
+    AxisFixedInA(ax, d, rA, rB).Apply(p, j->m_springImpulse);
+    AxisFixedInA(Cross(1.0f, ax), d, rA, rB).Apply(p, j->m_impulse);
+    p.ApplyAngular(j->m_motorImpulse);
 }
 
-void WheelJoint::SolveVelocityConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
+void JointSolver::Solve(WheelJoint* j, StepContext* context, bool useBias) {
+    const WheelSim& s = *Sim<WheelSim>(j);
+    const BodyPair p(context, s);
+    const Vec2 rA = p.AnchorA(s);
+    const Vec2 rB = p.AnchorB(s);
+    const Vec2 d = p.Separation(s, rA, rB);
+    const Vec2 ax = Mul(p.A->dq, s.axisA);
     {
-        const AxisRow spring{m_ax, m_sAx, m_sBx};
-        const float Cdot = spring.Velocity(p);
-        const float impulse = -m_springMass * (Cdot + m_bias + m_gamma * m_springImpulse);
-        m_springImpulse += impulse;
+        const AxisRow spring = AxisFixedInA(ax, d, rA, rB);
+        const float C = Dot(ax, d);
+        const RowScales r =
+            j->m_frequencyHz > 0.0f ? SpringRow(C, s.spring) : RigidRow(C, context->jointSoftness, useBias);
+        const float impulse = RowImpulse(s.axialMass, spring.Velocity(p), r, j->m_springImpulse);
+        j->m_springImpulse += impulse;
         spring.Apply(p, impulse);
     }
-    if (m_enableMotor) {
-        const float Cdot = p.B->w - p.A->w - m_motorSpeed;
-        const float maxImpulse = data.step.dt * m_maxMotorTorque;
-        p.ApplyAngular(ClampAccumulated(&m_motorImpulse, -m_motorMass * Cdot, -maxImpulse, maxImpulse));
+    if (j->m_enableMotor) {
+        const float Cdot = p.B->w - p.A->w - j->m_motorSpeed;
+        const float maxImpulse = context->h * j->m_maxMotorTorque;
+        p.ApplyAngular(ClampAccumulated(&j->m_motorImpulse, -s.motorMass * Cdot, -maxImpulse, maxImpulse));
     }
     {
-        const AxisRow line{m_ay, m_sAy, m_sBy};
-        const float impulse = -m_mass * line.Velocity(p);
-        m_impulse += impulse;
+        const AxisRow line = AxisFixedInA(Cross(1.0f, ax), d, rA, rB);
+        const float C = Dot(line.n, d);
+        const float mass = SafeInverse(line.InverseMass(p));
+        const float impulse =
+            RowImpulse(mass, line.Velocity(p), RigidRow(C, context->jointSoftness, useBias), j->m_impulse);
+        j->m_impulse += impulse;
         line.Apply(p, impulse);
     }
-}
-
-bool WheelJoint::SolvePositionConstraints(const SolverData& data) {
-    const BodyPair p(data, m_indexA, m_indexB);
-    const Rot qA(p.A->a);
-    const Vec2 rA = Mul(qA, m_localAnchorA - m_localCenterA);
-    const Vec2 rB = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-    const Vec2 d = p.B->c + rB - p.A->c - rA;
-    const AxisRow line = AxisFixedInA(Mul(qA, m_localYAxisA), d, rA, rB);
-    const float C = Dot(d, line.n);
-    line.Correct(p, -SafeInverse(line.InverseMass(p)) * C);
-    float error = Abs(C);
-    if (m_frequencyHz <= 0.0f) {
-        // Rigid suspension: the translation along the axis is an error too (one Gauss-Seidel pass after the line).
-        const Vec2 rA2 = Mul(Rot(p.A->a), m_localAnchorA - m_localCenterA);
-        const Vec2 rB2 = LeverArm(p.B->a, m_localAnchorB, m_localCenterB);
-        const Vec2 d2 = p.B->c + rB2 - p.A->c - rA2;
-        const AxisRow axial = AxisFixedInA(Mul(Rot(p.A->a), m_localXAxisA), d2, rA2, rB2);
-        const float Cx = Clamp(Dot(d2, axial.n), -maxLinearCorrection, maxLinearCorrection);
-        axial.Correct(p, -SafeInverse(axial.InverseMass(p)) * Cx);
-        error = Max(error, Abs(Cx));
-    }
-    return error <= linearSlop;
 }
 
 } // namespace tumble
