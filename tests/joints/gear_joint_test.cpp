@@ -102,6 +102,41 @@ TEST(GearJoint, CoupledJointsOnAMovingBodyAreSolvedThroughTheirSlots) {
     ::testing::Test::RecordProperty("moving_gear_worst_error", std::to_string(worst));
 }
 
+TEST(GearJoint, AGearedPrismaticBodyIsHeldByItsLowerLimit) {
+    // A vertical rack on a slider with a lower limit, geared to a free pinion: gravity pulls the rack down,
+    // turning the pinion, until the slider's lower limit stops both. The limit must hold the rack (and through
+    // the gear the pinion) at rest, not let the gear drag it through.
+    World world(Vec2(0.0f, -10.0f));
+    Body* ground = Anchor(&world);
+    Body* pinion = Ball(&world, Vec2(0.0f, 0.0f), 1.0f, 1.0f, -1);
+    Body* rack = Box(&world, Vec2(1.25f, 0.0f), 0.25f, 3.0f, 1.0f, 0.0f, -1);
+    RevoluteJoint* j1 = Hinge(&world, ground, pinion);
+    PrismaticJointDef pd;
+    pd.Initialize(ground, rack, rack->GetPosition(), Vec2(0.0f, 1.0f));
+    pd.enableLimit = true;
+    pd.lowerTranslation = -1.0f;
+    pd.upperTranslation = 1.0f;
+    auto* j2 = static_cast<PrismaticJoint*>(world.CreateJoint(&pd));
+    GearJointDef gd;
+    gd.Initialize(j1, j2, -1.0f);
+    ASSERT_NE(world.CreateJoint(&gd), nullptr);
+    float lowest = 0.0f, worst = 0.0f;
+    for (int i = 0; i < 240; ++i) {
+        world.Step(timeStep, velocityIterations, positionIterations);
+        lowest = Min(lowest, j2->GetJointTranslation());
+        worst = Max(worst, Abs(j1->GetJointAngle() - j2->GetJointTranslation()));
+    }
+    ::testing::Test::RecordProperty("geared_limit_overshoot_m", std::to_string(-1.0f - lowest));
+    EXPECT_GT(lowest, -1.0f - 0.005f);
+    EXPECT_NEAR(j2->GetJointTranslation(), -1.0f, 0.005f);
+    EXPECT_NEAR(rack->GetLinearVelocity().y, 0.0f, 1e-3f);
+    EXPECT_NEAR(pinion->GetAngularVelocity(), 0.0f, 1e-3f);
+    EXPECT_LT(worst, linearSlop); // the gear held all along
+    // The slider's limit carries the weight of the rack and (through the gear) nothing else: its reaction is
+    // the rack's weight, upwards.
+    EXPECT_NEAR(j2->GetReactionForce(60.0f).y, rack->GetMass() * 10.0f, 0.02f * rack->GetMass() * 10.0f);
+}
+
 class GoodbyeCounter : public DestructionListener {
   public:
     void SayGoodbye(Joint* joint) override {
