@@ -41,8 +41,7 @@ bool BodiesAreValid(const JointDef* def, const World* world) {
 }
 
 template <typename J, typename D, typename S>
-Joint* Make(const JointDef* def, const World* world, BlockAllocator* allocator) {
-    if (!BodiesAreValid(def, world)) return nullptr;
+Joint* Make(const JointDef* def, BlockAllocator* allocator) {
     return JointSolver::Make<J, D, S>(static_cast<const D*>(def), allocator);
 }
 
@@ -53,34 +52,38 @@ Joint* CreateJointOfType(const JointDef* def, const World* world, BlockAllocator
         TUMBLE_ERROR("World::CreateJoint", "the definition or one of its bodies is null; no joint created");
         return nullptr;
     }
+    // A gear's bodies follow from its joints (each joint's body B), so its definition may leave them null.
+    GearJointDef gearDef;
+    if (def->type == e_gearJoint) {
+        gearDef = *static_cast<const GearJointDef*>(def);
+        if (gearDef.joint1 != nullptr && gearDef.bodyA == nullptr) gearDef.bodyA = gearDef.joint1->GetBodyB();
+        if (gearDef.joint2 != nullptr && gearDef.bodyB == nullptr) gearDef.bodyB = gearDef.joint2->GetBodyB();
+        def = &gearDef;
+    }
+    if (!BodiesAreValid(def, world)) return nullptr;
     switch (def->type) {
         case e_distanceJoint:
-            return Make<DistanceJoint, DistanceJointDef, DistanceSim>(def, world, allocator);
+            return Make<DistanceJoint, DistanceJointDef, DistanceSim>(def, allocator);
         case e_revoluteJoint:
-            return Make<RevoluteJoint, RevoluteJointDef, RevoluteSim>(def, world, allocator);
+            return Make<RevoluteJoint, RevoluteJointDef, RevoluteSim>(def, allocator);
         case e_prismaticJoint:
-            return Make<PrismaticJoint, PrismaticJointDef, PrismaticSim>(def, world, allocator);
-        case e_gearJoint: {
-            // A gear's bodies follow from its joints (each joint's body B), so its definition may leave them null.
-            GearJointDef gearDef = *static_cast<const GearJointDef*>(def);
-            if (gearDef.joint1 != nullptr && gearDef.bodyA == nullptr) gearDef.bodyA = gearDef.joint1->GetBodyB();
-            if (gearDef.joint2 != nullptr && gearDef.bodyB == nullptr) gearDef.bodyB = gearDef.joint2->GetBodyB();
-            return Make<GearJoint, GearJointDef, GearSim>(&gearDef, world, allocator);
-        }
+            return Make<PrismaticJoint, PrismaticJointDef, PrismaticSim>(def, allocator);
+        case e_gearJoint:
+            return Make<GearJoint, GearJointDef, GearSim>(def, allocator);
         case e_pulleyJoint:
-            return Make<PulleyJoint, PulleyJointDef, PulleySim>(def, world, allocator);
+            return Make<PulleyJoint, PulleyJointDef, PulleySim>(def, allocator);
         case e_mouseJoint:
-            return Make<MouseJoint, MouseJointDef, MouseSim>(def, world, allocator);
+            return Make<MouseJoint, MouseJointDef, MouseSim>(def, allocator);
         case e_wheelJoint:
-            return Make<WheelJoint, WheelJointDef, WheelSim>(def, world, allocator);
+            return Make<WheelJoint, WheelJointDef, WheelSim>(def, allocator);
         case e_weldJoint:
-            return Make<WeldJoint, WeldJointDef, WeldSim>(def, world, allocator);
+            return Make<WeldJoint, WeldJointDef, WeldSim>(def, allocator);
         case e_frictionJoint:
-            return Make<FrictionJoint, FrictionJointDef, FrictionSim>(def, world, allocator);
+            return Make<FrictionJoint, FrictionJointDef, FrictionSim>(def, allocator);
         case e_ropeJoint:
-            return Make<RopeJoint, RopeJointDef, RopeSim>(def, world, allocator);
+            return Make<RopeJoint, RopeJointDef, RopeSim>(def, allocator);
         case e_motorJoint:
-            return Make<MotorJoint, MotorJointDef, MotorSim>(def, world, allocator);
+            return Make<MotorJoint, MotorJointDef, MotorSim>(def, allocator);
         case e_unknownJoint:
             break;
     }

@@ -7,9 +7,10 @@
 //   angular error f = aB - aA - angularOffset = deltaAngle + angle(dqA^T dqB)
 //   Cdot_lin = vB + wB x rB - vA - wA x rA + (beta / dt) e    (point part, K the point mass)
 //   Cdot_ang = wB - wA + (beta / dt) f                          (angle part, K = iA + iB)
-// with beta the correction factor: each step removes about beta of the error, through velocity (the bias only
-// while solving with bias; the relax pass drives the relative velocity alone), with the accumulated impulses
-// capped at h maxForce and h maxTorque per substep.
+// with beta the correction factor: each step removes about beta of the error, through velocity, with the
+// accumulated impulses capped at h maxForce and h maxTorque per substep. The bias is the motor's target speed,
+// not a position correction of a rigid row, so it applies in both passes (relaxing to zero speed would stop the
+// drive every substep).
 #include "tumble/motor_joint.h"
 
 #include "joint_access.h"
@@ -111,10 +112,11 @@ void JointSolver::WarmStart(MotorJoint* j, StepContext* context) {
 }
 
 void JointSolver::Solve(MotorJoint* j, StepContext* context, bool useBias) {
+    (void)useBias; // a drive: the same in both passes
     const MotorSim& s = *Sim<MotorSim>(j);
     const BodyPair p(context, s);
     const float h = context->h;
-    const float beta = useBias ? context->inv_dt * j->m_correctionFactor : 0.0f;
+    const float beta = context->inv_dt * j->m_correctionFactor;
     {
         const float C = s.deltaAngle + p.DeltaAngle();
         const float Cdot = p.B->w - p.A->w + beta * C;

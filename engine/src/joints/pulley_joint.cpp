@@ -120,8 +120,8 @@ namespace {
 
 // The two ropes now: lever arms, directions and lengths.
 struct Ropes {
+    float lengthA = 0.0f, lengthB = 0.0f; // first: the directions' initialisers set them
     Vec2 rA, rB, uA, uB;
-    float lengthA = 0.0f, lengthB = 0.0f;
 
     Ropes(const BodyPair& p, const PulleySim& s)
         : rA(p.AnchorA(s)), rB(p.AnchorB(s)), uA(RopeDirection(s.groundToA + p.A->dp + rA, Vec2(), &lengthA)),
