@@ -181,7 +181,7 @@ TEST(RevoluteChain, AMotorDrivingIntoItsLimitRestsAtTheLimit) {
         if (step >= 120) resting = Max(resting, joint->GetJointAngle());
     }
     ::testing::Test::RecordProperty("motor_into_limit_overshoot_rad", std::to_string(largest - 0.5f));
-    EXPECT_LT(largest, 0.5f + 0.005f); // arriving at 2 rad/s the hinge row's coupling carries it a little past
+    EXPECT_LT(largest, 0.5f + 0.001f); // arriving at 2 rad/s, stopped by the speculative limit
     EXPECT_LT(resting, 0.5f + 0.001f); // at rest: within a milliradian of the limit
     EXPECT_NEAR(joint->GetJointAngle(), 0.5f, 0.001f);
     EXPECT_NEAR(arm->GetAngularVelocity(), 0.0f, 1e-3f);
@@ -197,7 +197,7 @@ TEST(RevoluteChain, AMotorDrivingIntoItsLimitRestsAtTheLimit) {
         smallest = Min(smallest, joint->GetJointAngle());
         if (step >= 120) restingLow = Min(restingLow, joint->GetJointAngle());
     }
-    EXPECT_GT(smallest, -0.5f - 0.005f);
+    EXPECT_GT(smallest, -0.5f - 0.001f);
     EXPECT_GT(restingLow, -0.5f - 0.001f);
     EXPECT_NEAR(joint->GetJointAngle(), -0.5f, 0.001f);
 }

@@ -16,7 +16,7 @@
 //   [          sym,                iA + iB      ]
 // (K22 := 1 when both bodies have fixed rotation, which keeps K invertible), as rigid rows. The motor is row 3
 // with Cdot3 - motorSpeed, its accumulated impulse within +/- h maxMotorForce; each limit is its own one-sided
-// row on row 3, speculative until reached. Order: motor, limits, then rows 1-2.
+// row on row 3, speculative until reached. Order: motor, rows 1-2, limits (the limits have the last word).
 #include "tumble/prismatic_joint.h"
 
 #include "joint_access.h"
@@ -197,21 +197,6 @@ void JointSolver::Solve(PrismaticJoint* j, StepContext* context, bool useBias) {
             p, ClampAccumulated(&j->m_motorImpulse, s.axialMass * (j->m_motorSpeed - Cdot), -maxImpulse, maxImpulse));
     }
 
-    if (j->m_enableLimit) {
-        {
-            const RowScales r =
-                LimitRow(translation - j->m_lowerTranslation, context->jointSoftness, useBias, context->inv_h);
-            const float impulse = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_lowerImpulse);
-            axial.Apply(p, ClampPositive(&j->m_lowerImpulse, impulse));
-        }
-        {
-            const RowScales r =
-                LimitRow(j->m_upperTranslation - translation, context->jointSoftness, useBias, context->inv_h);
-            const float impulse = RowImpulse(s.axialMass, -axial.Velocity(p), r, j->m_upperImpulse);
-            axial.Apply(p, -ClampPositive(&j->m_upperImpulse, impulse));
-        }
-    }
-
     // Rows 1-2: the point on the line and the angle, solved together.
     const AxisRow perp = AxisFixedInA(Cross(1.0f, axis), d, rA, rB);
     const Vec2 Cdot(perp.Velocity(p), p.B->w - p.A->w);
@@ -225,6 +210,21 @@ void JointSolver::Solve(PrismaticJoint* j, StepContext* context, bool useBias) {
     j->m_impulse += impulse;
     perp.Apply(p, impulse.x);
     p.ApplyAngular(impulse.y);
+
+    if (j->m_enableLimit) {
+        {
+            const RowScales r =
+                LimitRow(translation - j->m_lowerTranslation, context->jointSoftness, useBias, context->inv_h);
+            const float lower = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_lowerImpulse);
+            axial.Apply(p, ClampPositive(&j->m_lowerImpulse, lower));
+        }
+        {
+            const RowScales r =
+                LimitRow(j->m_upperTranslation - translation, context->jointSoftness, useBias, context->inv_h);
+            const float upper = RowImpulse(s.axialMass, -axial.Velocity(p), r, j->m_upperImpulse);
+            axial.Apply(p, -ClampPositive(&j->m_upperImpulse, upper));
+        }
+    }
 }
 
 } // namespace tumble

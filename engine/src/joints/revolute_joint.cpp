@@ -10,9 +10,11 @@
 //   lower limit C = q - lower >= 0,  Cdot = wB - wA,  J = [0, -1, 0, 1],  K = iA + iB
 //   upper limit C = upper - q >= 0,  Cdot = wA - wB
 //   motor       Cdot = wB - wA - motorSpeed, accumulated impulse within +/- h maxMotorTorque
-// Order in a solve: motor, limits, point, so that the limits and the hinge have the last word over the motor.
-// The point rows are rigid rows (joint softness with bias, rigid when relaxing); each limit is its own
-// one-sided row, speculative until reached (joint_parts.h).
+// Order in a solve: motor, point, limits, so that the limits have the last word: solved before the point rows,
+// a stop reached at speed was crossed by about 2 mrad, since the hinge's impulse turns the body again (measured
+// with a motor driving an arm into its limit at 2 rad/s; 0.2 mrad in this order). The point rows are rigid rows
+// (joint softness with bias, rigid when relaxing); each limit is its own one-sided row, speculative until
+// reached (joint_parts.h).
 #include "tumble/revolute_joint.h"
 
 #include "joint_access.h"
@@ -159,20 +161,6 @@ void JointSolver::Solve(RevoluteJoint* j, StepContext* context, bool useBias) {
         p.ApplyAngular(ClampAccumulated(&j->m_motorImpulse, -s.axialMass * Cdot, -maxImpulse, maxImpulse));
     }
 
-    if (j->m_enableLimit && !fixedRotation) {
-        const float angle = s.deltaAngle + p.DeltaAngle();
-        {
-            const RowScales r = LimitRow(angle - j->m_lowerAngle, context->jointSoftness, useBias, context->inv_h);
-            const float impulse = RowImpulse(s.axialMass, p.B->w - p.A->w, r, j->m_lowerImpulse);
-            p.ApplyAngular(ClampPositive(&j->m_lowerImpulse, impulse));
-        }
-        {
-            const RowScales r = LimitRow(j->m_upperAngle - angle, context->jointSoftness, useBias, context->inv_h);
-            const float impulse = RowImpulse(s.axialMass, p.A->w - p.B->w, r, j->m_upperImpulse);
-            p.ApplyAngular(-ClampPositive(&j->m_upperImpulse, impulse));
-        }
-    }
-
     const Vec2 rA = p.AnchorA(s);
     const Vec2 rB = p.AnchorB(s);
     const Vec2 Cdot = p.RelativeVelocity(rA, rB);
@@ -181,6 +169,20 @@ void JointSolver::Solve(RevoluteJoint* j, StepContext* context, bool useBias) {
         PointImpulse(PointMass(p, rA, rB), Cdot, C, context->jointSoftness, useBias, j->m_linearImpulse);
     j->m_linearImpulse += impulse;
     p.ApplyImpulse(rA, rB, impulse);
+
+    if (j->m_enableLimit && !fixedRotation) {
+        const float angle = s.deltaAngle + p.DeltaAngle();
+        {
+            const RowScales r = LimitRow(angle - j->m_lowerAngle, context->jointSoftness, useBias, context->inv_h);
+            const float lower = RowImpulse(s.axialMass, p.B->w - p.A->w, r, j->m_lowerImpulse);
+            p.ApplyAngular(ClampPositive(&j->m_lowerImpulse, lower));
+        }
+        {
+            const RowScales r = LimitRow(j->m_upperAngle - angle, context->jointSoftness, useBias, context->inv_h);
+            const float upper = RowImpulse(s.axialMass, p.A->w - p.B->w, r, j->m_upperImpulse);
+            p.ApplyAngular(-ClampPositive(&j->m_upperImpulse, upper));
+        }
+    }
 }
 
 } // namespace tumble
