@@ -7,7 +7,6 @@
 #include "tumble/contact.h"
 #include "tumble/error.h"
 #include "tumble/fixture.h"
-#include "tumble/gear_joint.h"
 #include "tumble/timer.h"
 #include "world_scratch.h"
 #include "world_solver.h"
@@ -193,7 +192,7 @@ void World::DestroyJoint(Joint* j) {
     // A gear couples two revolute/prismatic joints and means nothing without either: it dies with them (Box2D
     // leaves this to the user). Implicit, so the destruction listener is told. A gear is always created after its
     // joints, so inside DestroyBody's walk of a body's joint list it is met (and destroyed) before them.
-    while (GearJoint* gear = GearJoint::FirstGearOf(j)) {
+    while (Joint* gear = FirstDependentJoint(j)) {
         if (m_destructionListener != nullptr) m_destructionListener->SayGoodbye(gear);
         DestroyJoint(gear);
     }

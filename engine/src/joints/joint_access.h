@@ -4,6 +4,7 @@
 #pragma once
 
 #include <new>
+#include <type_traits>
 
 #include "joint_sim.h"
 #include "tumble/block_allocator.h"
@@ -32,6 +33,7 @@ struct JointSolver {
         constexpr std::size_t simOffset = (sizeof(J) + alignof(S) - 1) / alignof(S) * alignof(S);
         constexpr std::size_t size = simOffset + sizeof(S);
         static_assert(size <= std::size_t(BlockAllocator::maxBlockSize), "joints come from the block allocator");
+        static_assert(std::is_trivially_destructible_v<S>, "World::DestroyJoint runs only the joint's destructor");
         if (!J::IsValidDef(def)) return nullptr;
         auto* memory = static_cast<unsigned char*>(allocator->Allocate(static_cast<int32_t>(size)));
         J* joint = new (memory) J(def);

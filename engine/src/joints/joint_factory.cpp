@@ -91,4 +91,8 @@ Joint* CreateJointOfType(const JointDef* def, const World* world, BlockAllocator
     return nullptr;
 }
 
+Joint* FirstDependentJoint(Joint* joint) {
+    return GearJoint::FirstGearOf(joint);
+}
+
 } // namespace tumble

@@ -13,4 +13,8 @@ struct JointDef;
 /// type that is not one of the eleven.
 Joint* CreateJointOfType(const JointDef* def, const World* world, BlockAllocator* allocator);
 
+/// A joint that means nothing without `joint` and is destroyed with it, or nullptr: the first gear coupling a
+/// revolute or prismatic joint (Box2D leaves the gear dangling). World::DestroyJoint destroys these first.
+Joint* FirstDependentJoint(Joint* joint);
+
 } // namespace tumble
