@@ -1,5 +1,5 @@
-// The data of one time step (Sections 6.5.4-6.5.5): the step's durations and iteration counts, and the per-step
-// profile. The solver's own state (body states, constraints) is internal: engine/src/solver/.
+// The per-step profile of World::Step (Sections 6.5.4-6.5.5). The solver's own data (the step's durations, body
+// states, constraints) is internal: engine/src/solver/.
 #pragma once
 
 #include <cstdint>
@@ -26,16 +26,6 @@ struct Profile {
     float finalize = 0.0f;            ///< transforms, PostSolve, sleep (ms)
     float continuous = 0.0f;          ///< continuous collision (ms)
     float broadphase = 0.0f;          ///< moving proxies and finding new pairs (ms)
-};
-
-/// One step's parameters.
-struct TimeStep {
-    float dt = 0.0f;      ///< the time step (s)
-    float inv_dt = 0.0f;  ///< 1 / dt, or 0 when dt is 0 (1/s)
-    float dtRatio = 1.0f; ///< dt * the previous step's inv_dt: rescales warm-start impulses when dt changes
-    int32_t velocityIterations = 8;
-    int32_t positionIterations = 3;
-    bool warmStarting = true;
 };
 
 } // namespace tumble
