@@ -1,5 +1,5 @@
-// No heap allocation in the joints' solver hooks: a warmed-up world full of joints of every type steps without
-// calling operator new (counted by tests/support/heap_counter).
+// No heap allocation in the joints' solver functions (prepare, warm start, solve, relax): a warmed-up world full of
+// joints of every type steps without calling operator new (counted by tests/support/heap_counter).
 #include <gtest/gtest.h>
 
 #include "heap_counter.h"

@@ -18,7 +18,7 @@
 
 namespace tumble::joint_scenes {
 
-/// The book's usual step: 1/60 s, 8 velocity and 3 position iterations.
+/// The book's usual step: 1/60 s, 8 velocity and 3 position iterations (the soft step's 4 substeps).
 inline constexpr float timeStep = 1.0f / 60.0f;
 inline constexpr int32_t velocityIterations = 8;
 inline constexpr int32_t positionIterations = 3;

@@ -35,9 +35,9 @@ TEST(WeldJoint, TwoWeldedBoxesFallAsOne) {
     }
     ::testing::Test::RecordProperty("worst_weld_offset_m", std::to_string(worstPoint));
     // As one body in the air; the landing at 8 m/s strains the rigid weld for a few steps (Gauss-Seidel), then
-    // the position phase closes it again.
+    // the soft rows close it again (7.8 mm at worst; 3.3 cm with the old solver).
     EXPECT_LT(worstFalling, 1e-4f);
-    EXPECT_LT(worstPoint, 0.05f);
+    EXPECT_LT(worstPoint, 0.02f);
     EXPECT_LT(worstAngle, 0.05f);
     EXPECT_LT(Distance(a->GetWorldPoint(local), b->GetPosition()), linearSlop);
     EXPECT_NEAR(b->GetAngle() - a->GetAngle(), relativeAngle, angularSlop);
