@@ -60,8 +60,8 @@ TEST(World, ProfileIsFilled) {
     EXPECT_GT(p.solveConstraints, 0.0f);
     EXPECT_GT(p.relax, 0.0f);
     const float stages = p.islands + p.prepare + p.integrateVelocities + p.warmStart + p.solveConstraints +
-                         p.integratePositions + p.relax + p.restitution + p.storeImpulses + p.finalize +
-                         p.continuous + p.broadphase;
+                         p.integratePositions + p.relax + p.restitution + p.storeImpulses + p.finalize + p.continuous +
+                         p.broadphase;
     EXPECT_GE(p.solve, stages - 1e-3f);
 }
 

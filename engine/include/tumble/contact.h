@@ -130,8 +130,8 @@ class Contact {
     int32_t m_indexA = 0;
     int32_t m_indexB = 0;
     EvaluateFunction m_evaluate = nullptr;
-    Manifold m_manifold{};       // the touching points: what the program sees
-    Manifold m_solverManifold{}; // the touching and the speculative points: what the solver sees
+    Manifold m_manifold{};         // the touching points: what the program sees
+    Manifold m_solverManifold{};   // the touching and the speculative points: what the solver sees
     WorldManifold m_worldManifold; // m_solverManifold in world space at this step's transforms, for the solver
     int32_t m_toiCount = 0;
     float m_toi = 1.0f;

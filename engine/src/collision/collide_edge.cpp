@@ -22,8 +22,8 @@ void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Tran
     const Vec2 A = edgeA->m_vertex1;
     const Vec2 B = edgeA->m_vertex2;
     const Vec2 e = B - A;
-    const float u = Dot(e, B - Q); // > 0 when Q is before B along e
-    const float v = Dot(e, Q - A); // > 0 when Q is past A along e
+    const float u = Dot(e, B - Q);                                     // > 0 when Q is before B along e
+    const float v = Dot(e, Q - A);                                     // > 0 when Q is past A along e
     const float radius = edgeA->m_radius + circleB->m_radius + margin; // the cut-off, speculative margin included
 
     ContactFeature cf;

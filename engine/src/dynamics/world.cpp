@@ -314,8 +314,10 @@ void World::Solve(float timeStep, int32_t subStepCount) {
 void World::SetContactTuning(float hertz, float dampingRatio, float pushSpeed) {
     if (!IsValid(hertz) || hertz <= 0.0f || !IsValid(dampingRatio) || dampingRatio <= 0.0f || !IsValid(pushSpeed) ||
         pushSpeed <= 0.0f) {
-        TUMBLE_ERROR("World::SetContactTuning", "hertz %g, damping ratio %g and push speed %g must be finite and > 0; "
-                     "unchanged", double(hertz), double(dampingRatio), double(pushSpeed));
+        TUMBLE_ERROR("World::SetContactTuning",
+                     "hertz %g, damping ratio %g and push speed %g must be finite and > 0; "
+                     "unchanged",
+                     double(hertz), double(dampingRatio), double(pushSpeed));
         return;
     }
     m_contactHertz = hertz;

@@ -31,13 +31,13 @@ struct ColourRange {
 };
 
 struct WorldScratch {
-    std::vector<Body*> bodies;  // awake non-static bodies in island order: a body's solver index is its position
-    std::vector<BodyState> states;              // parallel to bodies
-    std::vector<BodySim> sims;                  // parallel to bodies
-    std::vector<Contact*> contacts;             // touching, enabled, non-sensor contacts of the awake set
-    std::vector<ContactConstraint> constraints; // parallel to contacts
+    std::vector<Body*> bodies;      // awake non-static bodies in island order: a body's solver index is its position
+    std::vector<BodyState> states;  // parallel to bodies
+    std::vector<BodySim> sims;      // parallel to bodies
+    std::vector<Contact*> contacts; // touching, enabled, non-sensor contacts of the awake set
+    std::vector<ContactConstraint> constraints;         // parallel to contacts
     std::vector<std::array<int32_t, 2>> contactIndices; // parallel to contacts: the bodies' solver indices
-    std::vector<Joint*> joints;                 // joints of the awake set
+    std::vector<Joint*> joints;                         // joints of the awake set
     std::vector<IslandRange> islands;
     std::vector<Body*> stack; // the depth-first search of the island builder
 

@@ -37,18 +37,18 @@ inline constexpr BodyState identityBodyState{};
 
 /// The cold data of one awake body for one step.
 struct BodySim {
-    Transform xf0;         ///< body origin transform at the start of the step
-    Vec2 center0;          ///< centre of mass at the start of the step (world, m)
-    Vec2 localCenter;      ///< centre of mass in body coordinates (m)
-    float angle0 = 0.0f;   ///< the sweep angle at the start of the step (rad)
-    float angleSum = 0.0f; ///< sum of h * w over the substeps: picks the turn count of the final angle (rad)
-    float invMass = 0.0f;  ///< 1 / mass, 0 for kinematic bodies (1/kg)
-    float invI = 0.0f;     ///< 1 / rotational inertia about the centre of mass (1/(kg m^2))
-    float minExtent = 0.0f; ///< the smallest half-size of the body's shapes, for continuous collision (m)
-    float maxExtent = 0.0f; ///< the largest distance of a shape point from the centre of mass (m)
-    Vec2 deltaV;                       ///< velocity change per substep from gravity and forces (m/s)
-    float deltaW = 0.0f;               ///< angular velocity change per substep from torques (rad/s)
-    float linearDampingFactor = 1.0f;  ///< 1 / (1 + h linearDamping)
+    Transform xf0;                    ///< body origin transform at the start of the step
+    Vec2 center0;                     ///< centre of mass at the start of the step (world, m)
+    Vec2 localCenter;                 ///< centre of mass in body coordinates (m)
+    float angle0 = 0.0f;              ///< the sweep angle at the start of the step (rad)
+    float angleSum = 0.0f;            ///< sum of h * w over the substeps: picks the turn count of the final angle (rad)
+    float invMass = 0.0f;             ///< 1 / mass, 0 for kinematic bodies (1/kg)
+    float invI = 0.0f;                ///< 1 / rotational inertia about the centre of mass (1/(kg m^2))
+    float minExtent = 0.0f;           ///< the smallest half-size of the body's shapes, for continuous collision (m)
+    float maxExtent = 0.0f;           ///< the largest distance of a shape point from the centre of mass (m)
+    Vec2 deltaV;                      ///< velocity change per substep from gravity and forces (m/s)
+    float deltaW = 0.0f;              ///< angular velocity change per substep from torques (rad/s)
+    float linearDampingFactor = 1.0f; ///< 1 / (1 + h linearDamping)
     float angularDampingFactor = 1.0f; ///< 1 / (1 + h angularDamping)
     Body* body = nullptr;
 };

@@ -59,7 +59,6 @@ void PrepareContactConstraint(const Contact* contact, const StepContext& context
 void WarmStartContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count);
 void SolveContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count,
                    bool useBias);
-void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, const int32_t* order,
-                             int32_t count);
+void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count);
 
 } // namespace tumble

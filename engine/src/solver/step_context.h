@@ -13,17 +13,17 @@ namespace tumble {
 class Body;
 
 struct StepContext {
-    float dt = 0.0f;           ///< the whole step (s)
-    float inv_dt = 0.0f;       ///< 1 / dt, 0 when dt is 0 (1/s)
-    float h = 0.0f;            ///< one substep: dt / subStepCount (s)
-    float inv_h = 0.0f;        ///< 1 / h (1/s)
-    int32_t subStepCount = 1;  ///< substeps of this step (>= 1)
-    float dtRatio = 1.0f;      ///< dt / previous dt: rescales warm-start impulses when the step changes
+    float dt = 0.0f;          ///< the whole step (s)
+    float inv_dt = 0.0f;      ///< 1 / dt, 0 when dt is 0 (1/s)
+    float h = 0.0f;           ///< one substep: dt / subStepCount (s)
+    float inv_h = 0.0f;       ///< 1 / h (1/s)
+    int32_t subStepCount = 1; ///< substeps of this step (>= 1)
+    float dtRatio = 1.0f;     ///< dt / previous dt: rescales warm-start impulses when the step changes
     bool enableWarmStarting = true;
 
-    Softness jointSoftness;   ///< rigid joint rows (joint hertz 60, damping ratio 2 by default)
-    Softness contactSoftness; ///< contacts between two movable bodies
-    Softness staticSoftness;  ///< contacts against a static body (stiffer: twice the hertz)
+    Softness jointSoftness;            ///< rigid joint rows (joint hertz 60, damping ratio 2 by default)
+    Softness contactSoftness;          ///< contacts between two movable bodies
+    Softness staticSoftness;           ///< contacts against a static body (stiffer: twice the hertz)
     float restitutionThreshold = 1.0f; ///< approach speed below which restitution is ignored (m/s)
     float maxContactPushSpeed = 3.0f;  ///< the fastest a contact pushes overlapping bodies apart (m/s)
     float maxLinearSpeed = 0.0f;       ///< velocity cap, maxTranslation / dt (m/s)
@@ -39,9 +39,9 @@ struct SolverBodyRef {
     int32_t index = -1;
     float invMass = 0.0f;
     float invI = 0.0f;
-    Vec2 center;      ///< centre of mass, world (m)
-    Rot q;            ///< rotation at the start of the step
-    Vec2 localCenter; ///< centre of mass, body coordinates (m)
+    Vec2 center;        ///< centre of mass, world (m)
+    Rot q;              ///< rotation at the start of the step
+    Vec2 localCenter;   ///< centre of mass, body coordinates (m)
     float angle = 0.0f; ///< sweep angle at the start of the step (rad)
 };
 
