@@ -1,6 +1,7 @@
 #include "box2d_scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <box2d/box2d.h>
 
@@ -27,10 +28,17 @@ void AddFixture(b2Body* body, const ShapeDesc& s) {
     for (const Point& p : s.points)
         points.push_back(ToB2(p));
     switch (s.kind) {
-        case ShapeKind::box:
-            polygon.SetAsBox(s.hx, s.hy, ToB2(s.center), s.angle);
+        case ShapeKind::box: // no rounded polygons: the box grows by the rounding (scene.h)
+            polygon.SetAsBox(s.hx + s.rounding, s.hy + s.rounding, ToB2(s.center), s.angle);
             fd.shape = &polygon;
             break;
+        case ShapeKind::capsule: { // no capsules: the capsule's bounding box (scene.h)
+            const b2Vec2 a = points[0], b = points[1];
+            polygon.SetAsBox(0.5f * b2Distance(a, b) + s.radius, s.radius, 0.5f * (a + b),
+                             std::atan2(b.y - a.y, b.x - a.x));
+            fd.shape = &polygon;
+            break;
+        }
         case ShapeKind::polygon:
             polygon.Set(points.data(), static_cast<int32>(points.size()));
             fd.shape = &polygon;

@@ -59,15 +59,18 @@ void ChipmunkRunner::CreateBody(int32_t index) {
                 for (int k = 0; k < 4; ++k)
                     verts[k] = cpv(s.center.x + c * corners[k][0] - sn * corners[k][1],
                                    s.center.y + sn * corners[k][0] + c * corners[k][1]);
-                made.push_back(cpPolyShapeNew(body, 4, verts, cpTransformIdentity, 0.0));
+                made.push_back(cpPolyShapeNew(body, 4, verts, cpTransformIdentity, s.rounding));
                 break;
             }
+            case ShapeKind::capsule: // a segment shape with a radius is Chipmunk's capsule
+                made.push_back(cpSegmentShapeNew(body, ToCp(s.points[0]), ToCp(s.points[1]), s.radius));
+                break;
             case ShapeKind::polygon: {
                 std::vector<cpVect> verts;
                 for (const Point& p : s.points)
                     verts.push_back(ToCp(p));
-                made.push_back(
-                    cpPolyShapeNew(body, static_cast<int>(verts.size()), verts.data(), cpTransformIdentity, 0.0));
+                made.push_back(cpPolyShapeNew(body, static_cast<int>(verts.size()), verts.data(), cpTransformIdentity,
+                                              s.rounding));
                 break;
             }
             case ShapeKind::circle:

@@ -20,6 +20,9 @@ struct StepSettings {
     int32_t velocityIterations = 8;
     int32_t positionIterations = 3;
     bool allowSleep = true;
+    /// Threads an engine may step with. Only Box2D v3 takes it for now; Tumble runs one worker until
+    /// World::SetWorkerCount comes (TumbleRunner's constructor is the one place to pass it on).
+    int32_t workers = 1;
 };
 
 /// What a run did besides taking time, so that a fast but wrong engine cannot win.

@@ -69,6 +69,7 @@ Scene LargePyramid(bool small) {
     scene.name = "large_pyramid";
     scene.what = "one pyramid of boxes, base 100, on a ground box";
     scene.steps = 500;
+    scene.allowSleep = false; // as v3's benchmark
     const int32_t base = small ? 20 : 100;
     scene.AddBody(Fixed({0.0f, -1.0f}), {Box(100.0f, 1.0f)});
     AddPyramid(&scene, base, 0.5f, -0.5f * static_cast<float>(base), 0.0f, 0.6f);
@@ -82,6 +83,7 @@ Scene ManyPyramids(bool small) {
     scene.name = "many_pyramids";
     scene.what = "20 x 20 pyramids of base 10 on ground segments";
     scene.steps = 200;
+    scene.allowSleep = false; // as v3's benchmark
     const int32_t base = 10;
     const float extent = 0.5f;
     const int32_t rows = small ? 2 : 20;
@@ -145,6 +147,7 @@ Scene JointGrid(bool small) {
     scene.name = "joint_grid";
     scene.what = "100 x 100 circles linked by revolute joints, seven of the top row pinned";
     scene.steps = 500;
+    scene.allowSleep = false; // as v3's benchmark
     const int32_t n = small ? 12 : 100;
     ShapeDesc ball = Circle(0.4f);
     ball.category = 2;
@@ -206,11 +209,12 @@ Scene Smash(bool small) {
     return scene;
 }
 
-Scene Spinner(bool small) {
+Scene Spinner(bool small, Rules rules) {
     Scene scene;
     scene.name = "spinner";
     scene.what = "mixed shapes in a chain-loop container with a rotating paddle";
     scene.steps = 500;
+    const bool v3 = (rules == Rules::box2d_v3);
     constexpr int32_t pointCount = 360;
     ShapeDesc loop;
     loop.kind = ShapeKind::loop;
@@ -221,10 +225,11 @@ Scene Spinner(bool small) {
         loop.points.push_back({40.0f * std::cos(a), 40.0f * std::sin(a) + 32.0f});
     }
     const int32_t ground = scene.AddBody(Fixed(), {loop});
-    // v3's paddle is a rounded box 0.4 x 20 with radius 0.2; Box2D 2.4 has no rounded boxes, so 0.6 x 20.2.
+    // v3's paddle is a rounded box 0.4 x 20 with radius 0.2; engines without rounded boxes build 0.6 x 20.2.
     BodyDesc paddle = Dynamic({0.0f, 12.0f});
     paddle.allowSleep = false;
-    ShapeDesc blade = Box(0.6f, 20.2f);
+    ShapeDesc blade = v3 ? Box(0.4f, 20.0f) : Box(0.6f, 20.2f);
+    blade.rounding = v3 ? 0.2f : 0.0f;
     blade.friction = 0.0f;
     const int32_t spinner = scene.AddBody(paddle, {blade});
     JointDesc motor;
@@ -235,8 +240,14 @@ Scene Spinner(bool small) {
     motor.motorSpeed = 5.0f;
     motor.maxMotorTorque = 1e10f; // v3 uses FLT_MAX: the paddle turns at 5 rad/s whatever is in the way
     scene.joints.push_back(motor);
-    // v3's capsules (length 1, radius 0.25) become 1 x 0.5 boxes: Box2D 2.4 has no capsule.
-    ShapeDesc capsule = Box(0.5f, 0.25f);
+    // v3's capsules (centres 0.5 apart, radius 0.25: 1 x 0.5 m); engines without capsules build 1 x 0.5 boxes.
+    // Under Rules::bench they are boxes everywhere, as before v3 joined (Chipmunk has capsules).
+    ShapeDesc capsule = v3 ? ShapeDesc{} : Box(0.5f, 0.25f);
+    if (v3) {
+        capsule.kind = ShapeKind::capsule;
+        capsule.points = {{-0.25f, 0.0f}, {0.25f, 0.0f}};
+        capsule.radius = 0.25f;
+    }
     ShapeDesc circle = Circle(0.35f);
     ShapeDesc square = Box(0.35f, 0.35f);
     for (ShapeDesc* s : {&capsule, &circle, &square}) {
@@ -244,22 +255,37 @@ Scene Spinner(bool small) {
         s->restitution = 0.1f;
         s->density = 0.25f;
     }
-    // v3 starts them 0.5 m apart in rows from y = 2, overlapping (the shapes are 0.7-1 m wide), which v3's soft
-    // contacts push apart gently but Box2D 2.4's rigid position phase turns into an explosion of fast bodies and
-    // a storm of time-of-impact events. Here they start apart on a 0.9 x 0.75 m lattice inside the container,
-    // clear of the paddle, filled from the bottom (ours).
-    const int32_t count = small ? 300 : 2 * 3038;
     std::vector<Point> cells;
-    for (int32_t row = 0; row < 110; ++row) {
-        for (int32_t col = -44; col <= 44; ++col) {
-            const Point p{0.9f * static_cast<float>(col), -6.5f + 0.75f * static_cast<float>(row)};
-            const float dx = p.x, dy = p.y - 32.0f;
-            if (dx * dx + dy * dy < 38.5f * 38.5f && std::fabs(p.x) > 1.2f) cells.push_back(p);
+    if (v3) {
+        // v3's layout: rows from (-23, 2), 0.5 m apart in x and y, overlapping (the shapes are 0.7-1 m wide); v3's
+        // soft contacts push them apart gently.
+        float x = -23.0f, y = 2.0f;
+        const int32_t count = small ? 499 : 2 * 3038;
+        for (int32_t i = 0; i < count; ++i) {
+            cells.push_back({x, y});
+            x += 0.5f;
+            if (x >= 23.0f) {
+                x = -23.0f;
+                y += 0.5f;
+            }
         }
+    } else {
+        // Under Rules::bench they start apart on a 0.9 x 0.75 m lattice inside the container, clear of the paddle,
+        // filled from the bottom (ours): Box2D 2.4's rigid position phase turns v3's overlapping start into an
+        // explosion of fast bodies and a storm of time-of-impact events.
+        const int32_t count = small ? 300 : 2 * 3038;
+        for (int32_t row = 0; row < 110; ++row) {
+            for (int32_t col = -44; col <= 44; ++col) {
+                const Point p{0.9f * static_cast<float>(col), -6.5f + 0.75f * static_cast<float>(row)};
+                const float dx = p.x, dy = p.y - 32.0f;
+                if (dx * dx + dy * dy < 38.5f * 38.5f && std::fabs(p.x) > 1.2f) cells.push_back(p);
+            }
+        }
+        if (static_cast<int32_t>(cells.size()) > count) cells.resize(static_cast<std::size_t>(count));
     }
-    for (int32_t i = 0; i < count && i < static_cast<int32_t>(cells.size()); ++i) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
         const ShapeDesc& shape = (i % 3 == 0) ? capsule : (i % 3 == 1) ? circle : square;
-        scene.AddBody(Dynamic(cells[static_cast<std::size_t>(i)]), {shape});
+        scene.AddBody(Dynamic(cells[i]), {shape});
     }
     scene.bounds = {{-45.0f, -13.0f}, {45.0f, 77.0f}};
     return scene;
@@ -396,13 +422,19 @@ const std::vector<std::string>& SceneNames() {
     return names;
 }
 
-Scene MakeScene(const std::string& name, bool small) {
+const std::vector<std::string>& V3SceneNames() {
+    static const std::vector<std::string> names = {"large_pyramid", "many_pyramids", "tumbler",
+                                                   "joint_grid",    "smash",         "spinner"};
+    return names;
+}
+
+Scene MakeScene(const std::string& name, bool small, Rules rules) {
     if (name == "large_pyramid") return LargePyramid(small);
     if (name == "many_pyramids") return ManyPyramids(small);
     if (name == "tumbler") return Tumbler(small);
     if (name == "joint_grid") return JointGrid(small);
     if (name == "smash") return Smash(small);
-    if (name == "spinner") return Spinner(small);
+    if (name == "spinner") return Spinner(small, rules);
     if (name == "book_drop") return BookDrop(small);
     if (name == "book_tower") return BookTower(small);
     Scene none;

@@ -23,7 +23,9 @@ enum class ShapeKind : uint8_t {
     polygon, ///< a convex polygon through `points` (counter-clockwise, body coordinates)
     circle,  ///< a circle of `radius` centred at `center`
     segment, ///< a two-sided segment points[0]-points[1]
-    loop     ///< a closed chain through `points` (static bodies only)
+    loop,    ///< a closed chain through `points` (static bodies only)
+    capsule  ///< the segment points[0]-points[1] swept by a circle of `radius`; engines without capsules (Box2D
+             ///< 2.4, Tumble) build the capsule's bounding box, hx = half the length + radius, hy = radius
 };
 
 /// One shape of a body, with its material. Friction and restitution are per shape; each builder mixes them
@@ -34,7 +36,9 @@ struct ShapeDesc {
     float hx = 0.5f;           ///< box half-width (m)
     float hy = 0.5f;           ///< box half-height (m)
     float angle = 0.0f;        ///< box angle in the body (rad)
-    float radius = 0.5f;       ///< circle radius (m)
+    float radius = 0.5f;       ///< circle and capsule radius (m)
+    float rounding = 0.0f;     ///< box and polygon corner radius (m); engines without rounded polygons (Box2D 2.4,
+                               ///< Tumble) grow a box by it (hx + rounding, hy + rounding) and ignore it otherwise
     std::vector<Point> points; ///< polygon, segment and loop vertices (m)
     float density = 1.0f;      ///< kg/m^2
     float friction = 0.6f;     ///< Coulomb coefficient
@@ -81,6 +85,9 @@ struct Scene {
     std::string what;  ///< one line for the table
     int32_t steps = 0; ///< steps the benchmark runs (60 Hz)
     Point gravity{0.0f, -10.0f};
+    /// False where Box2D v3's benchmark program turns sleeping off (the pyramids and the joint grid). Honoured only
+    /// in runs against v3 (bench-compare --v3): spec/bench.md has sleeping on everywhere else.
+    bool allowSleep = true;
     std::vector<BodyDesc> bodies;
     std::vector<ShapeDesc> shapes;
     std::vector<JointDesc> joints;
@@ -104,9 +111,22 @@ struct Scene {
 /// The scene names of spec/bench.md, in its order.
 const std::vector<std::string>& SceneNames();
 
+/// Which definitions a recipe follows where they differ (the spinner only).
+enum class Rules : uint8_t {
+    /// spec/bench.md's comparison with Box2D 2.4.1 and Chipmunk: the spinner's bodies start apart on a lattice
+    /// (Box2D 2.4's rigid position phase turns v3's overlapping start into an explosion), its capsules are boxes.
+    bench,
+    /// Box2D v3's benchmark program (shared/benchmarks.c) exactly: the spinner's capsules and rounded paddle, its
+    /// bodies in v3's overlapping rows. Engines without capsules or rounded boxes build their bounding boxes.
+    box2d_v3
+};
+
 /// Builds the recipe of a named scene; `small` gives a reduced version (a few hundred bodies) for the smoke
 /// tests and debug builds, like Box2D's BENCHMARK_DEBUG. An unknown name gives a scene with no bodies.
-Scene MakeScene(const std::string& name, bool small = false);
+Scene MakeScene(const std::string& name, bool small = false, Rules rules = Rules::bench);
+
+/// The scene names of Box2D v3's benchmark program that spec/bench.md runs (the first six of SceneNames()).
+const std::vector<std::string>& V3SceneNames();
 
 /// The scaling scene: `count` boxes (half-size 0.5 m) in a lattice above a walled container, raining in.
 Scene MakeRain(int32_t count, int32_t steps);

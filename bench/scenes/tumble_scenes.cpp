@@ -1,6 +1,7 @@
 #include "tumble_scenes.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tumble/chain_shape.h"
 #include "tumble/circle_shape.h"
@@ -33,10 +34,17 @@ void AddFixture(Body* body, const ShapeDesc& s) {
     for (const Point& p : s.points)
         points.push_back(ToVec2(p));
     switch (s.kind) {
-        case ShapeKind::box:
-            polygon.SetAsBox(s.hx, s.hy, ToVec2(s.center), s.angle);
+        case ShapeKind::box: // no rounded polygons: the box grows by the rounding (scene.h)
+            polygon.SetAsBox(s.hx + s.rounding, s.hy + s.rounding, ToVec2(s.center), s.angle);
             fd.shape = &polygon;
             break;
+        case ShapeKind::capsule: { // no capsules: the capsule's bounding box (scene.h)
+            const Vec2 a = ToVec2(s.points[0]), b = ToVec2(s.points[1]);
+            polygon.SetAsBox(0.5f * Distance(a, b) + s.radius, s.radius, 0.5f * (a + b),
+                             std::atan2(b.y - a.y, b.x - a.x));
+            fd.shape = &polygon;
+            break;
+        }
         case ShapeKind::polygon:
             polygon.Set(points.data(), static_cast<int32_t>(points.size()));
             fd.shape = &polygon;
@@ -100,6 +108,8 @@ TumbleRunner::TumbleRunner(const Scene& scene, const StepSettings& settings)
     : SceneRunner(scene, settings), m_world(std::make_unique<World>(ToVec2(scene.gravity))),
       m_bodies(scene.bodies.size(), nullptr) {
     m_world->SetAllowSleeping(settings.allowSleep);
+    // settings.workers: pass it to World::SetWorkerCount here once the engine has it; until then Tumble steps on
+    // one thread whatever bench-compare's --workers says (bench-compare prints so).
 }
 
 void TumbleRunner::CreateBody(int32_t index) {
