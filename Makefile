@@ -9,7 +9,7 @@ deps:
 	@scripts/install-deps
 
 build: deps
-	@cmake --preset $(PRESET) >/dev/null
+	@cmake --preset $(PRESET) -DTUMBLE_BOX2D_V3_ROOT= >/dev/null
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
 test: build
@@ -27,11 +27,40 @@ run: build
 # Side by side against Box2D 2.4.1 and Chipmunk 7 (spec/bench.md): every scene but the spinner, 3 runs of each
 # scene's first 120 steps (minutes on a 2-core machine). `make bench SCENE=large_pyramid` runs one scene,
 # SCENE=all adds the spinner, STEPS=0 runs each scene's full count, BENCH_ARGS="--scaling --out prefix" more.
+#
+# Against Box2D v3 (docs/benchmarks.md): `make bench V3=DIR` with DIR a Box2D v3 source tree. scripts/build-box2d-v3
+# builds v3 (Release, SSE2) into build/box2d-v3/sse2, only bench-compare is built (release preset, with
+# TUMBLE_BOX2D_V3_ROOT), and it runs v3's six scenes as v3's benchmark does (--v3), Tumble against v3 at WORKERS
+# workers. AVX2=1: v3's AVX2 build (build/box2d-v3/avx2) against Tumble's (TUMBLE_AVX2=ON), in build/bench-avx2.
+# v3 is never vendored and never part of `make test` (`make build` configures the preset without it).
 SCENE ?=
 RUNS ?= 3
 STEPS ?= 120
+V3 ?=
+AVX2 ?=
+WORKERS ?= 1,2
+BENCH_STEPS = $(if $(filter-out 0,$(STEPS)),--steps $(STEPS))
+ifeq ($(V3),)
 bench: build
-	@$(BUILD_DIR)/bin/bench-compare $(if $(SCENE),--scene $(SCENE)) --runs $(RUNS) $(if $(filter-out 0,$(STEPS)),--steps $(STEPS)) $(BENCH_ARGS)
+	@$(BUILD_DIR)/bin/bench-compare $(if $(SCENE),--scene $(SCENE)) --runs $(RUNS) $(BENCH_STEPS) $(BENCH_ARGS)
+else
+V3_WIDTH = $(if $(filter 1 ON on yes,$(AVX2)),avx2,sse2)
+V3_ROOT = $(CURDIR)/build/box2d-v3/$(V3_WIDTH)
+bench: deps
+	@scripts/build-box2d-v3 "$(V3)" "$(V3_ROOT)" $(V3_WIDTH)
+ifeq ($(V3_WIDTH),avx2)
+	@cmake -S . -B build/bench-avx2 -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
+		-DTUMBLE_AVX2=ON -DTUMBLE_BUILD_TESTS=OFF -DTUMBLE_BOX2D_V3_ROOT="$(V3_ROOT)" >/dev/null
+	@cmake --build build/bench-avx2 -j $(JOBS) --target bench-compare
+	@build/bench-avx2/bin/bench-compare --v3 --workers $(WORKERS) $(if $(SCENE),--scene $(SCENE)) --runs $(RUNS) \
+		$(BENCH_STEPS) $(BENCH_ARGS)
+else
+	@cmake --preset $(PRESET) -DTUMBLE_BOX2D_V3_ROOT="$(V3_ROOT)" >/dev/null
+	@cmake --build --preset $(PRESET) -j $(JOBS) --target bench-compare
+	@$(BUILD_DIR)/bin/bench-compare --v3 --workers $(WORKERS) $(if $(SCENE),--scene $(SCENE)) --runs $(RUNS) \
+		$(BENCH_STEPS) $(BENCH_ARGS)
+endif
+endif
 
 # The Google Benchmark micro-benchmarks (bench/micro/).
 bench-micro: build
