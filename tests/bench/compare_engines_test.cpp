@@ -15,10 +15,10 @@ namespace tb = tumble::bench;
 namespace {
 
 template <typename Runner>
-void BuildAndStepAll() {
+void BuildAndStepAll(tb::Rules rules) {
     for (const std::string& name : tb::SceneNames()) {
         SCOPED_TRACE(name);
-        const tb::Scene scene = tb::MakeScene(name, true);
+        const tb::Scene scene = tb::MakeScene(name, true, rules);
         Runner runner(scene, tb::StepSettings{});
         EXPECT_FALSE(runner.Engine().empty());
         runner.Build();
@@ -35,11 +35,19 @@ void BuildAndStepAll() {
 } // namespace
 
 TEST(BenchCompare, EverySceneBuildsAndStepsInBox2D) {
-    BuildAndStepAll<tb::Box2DRunner>();
+    BuildAndStepAll<tb::Box2DRunner>(tb::Rules::bench);
 }
 
 TEST(BenchCompare, EverySceneBuildsAndStepsInChipmunk) {
-    BuildAndStepAll<tb::ChipmunkRunner>();
+    BuildAndStepAll<tb::ChipmunkRunner>(tb::Rules::bench);
+}
+
+// Box2D v3's definitions (capsules, a rounded paddle, overlapping rows in the spinner) build in every engine; those
+// without capsules or rounded boxes build their bounding boxes.
+TEST(BenchCompare, EveryV3SceneBuildsAndStepsInEveryEngine) {
+    BuildAndStepAll<tb::TumbleRunner>(tb::Rules::box2d_v3);
+    BuildAndStepAll<tb::Box2DRunner>(tb::Rules::box2d_v3);
+    BuildAndStepAll<tb::ChipmunkRunner>(tb::Rules::box2d_v3);
 }
 
 // A 20-row pyramid stands for two seconds in all three engines: the top box moves under 10 cm in the second
