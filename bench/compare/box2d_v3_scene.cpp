@@ -20,6 +20,14 @@ b2Vec2 ToV3(const Point& p) {
     return b2Vec2{p.x, p.y};
 }
 
+std::vector<b2Vec2> ToV3(const std::vector<Point>& points) {
+    std::vector<b2Vec2> out;
+    out.reserve(points.size());
+    for (const Point& p : points)
+        out.push_back(ToV3(p));
+    return out;
+}
+
 // b2WorldDef's task callbacks on a TaskSystem.
 void* EnqueueTask(b2TaskCallback* task, void* taskContext, void* userContext) {
     return static_cast<TaskSystem*>(userContext)->Enqueue(task, taskContext);
@@ -49,9 +57,7 @@ void AddShape(b2BodyId body, const ShapeDesc& s, bool dynamic) {
             break;
         }
         case ShapeKind::polygon: {
-            std::vector<b2Vec2> points;
-            for (const Point& p : s.points)
-                points.push_back(ToV3(p));
+            const std::vector<b2Vec2> points = ToV3(s.points);
             const b2Hull hull = b2ComputeHull(points.data(), static_cast<int>(points.size()));
             const b2Polygon polygon = b2MakePolygon(&hull, s.rounding);
             b2CreatePolygonShape(body, &def, &polygon);
@@ -73,9 +79,7 @@ void AddShape(b2BodyId body, const ShapeDesc& s, bool dynamic) {
             break;
         }
         case ShapeKind::loop: {
-            std::vector<b2Vec2> points;
-            for (const Point& p : s.points)
-                points.push_back(ToV3(p));
+            const std::vector<b2Vec2> points = ToV3(s.points);
             b2SurfaceMaterial material = def.material;
             b2ChainDef chain = b2DefaultChainDef();
             chain.points = points.data();
