@@ -61,15 +61,24 @@ void GettingStartedObjects::Drop() {
     // Just above the top of the screen, somewhere along it and a little above (ours: so that a stream of
     // drops does not pile onto one spot). Once the pile rises past the top of the screen, just above the
     // pile instead, so that nothing is born inside it -- but never above the walls.
-    const float base = std::min(std::max(h, objects_->Top()) + 48.0f, 2.0f * h - 208.0f);
-    const Vec2 at(random.Uniform(48.0f, w - 48.0f), base + random.Uniform(0.0f, 160.0f));
-    if (drops_++ % 2 == 0) {
-        const float scale = bigSmallBooks_ ? (books_ % 2 == 0 ? 1.5f : 0.6f) : 1.0f; // Exercise 5.4
-        ++books_;
-        objects_->Create(ToyObject::Kind::Book, at, bookMaterial_, random.Int(0, bookLooks - 1), scale);
-    } else {
-        objects_->Create(ToyObject::Kind::Ball, at, ballMaterial_, random.Int(0, ballLooks - 1));
+    // And, where there is room, not inside another object: a body born overlapping others is pushed out of them,
+    // which a crowded stream turns into a spray that can go over the walls. When none of a few places is clear
+    // (a dense stream, low gravity), it drops at the last one anyway: holding Space streams one a tick.
+    const float base = std::min(std::max(h, objects_->PileTop()) + 48.0f, 2.0f * h - 208.0f);
+    const bool book = drops_ % 2 == 0;
+    const float scale = book && bigSmallBooks_ ? (books_ % 2 == 0 ? 1.5f : 0.6f) : 1.0f; // Exercise 5.4
+    const ToyObject::Kind kind = book ? ToyObject::Kind::Book : ToyObject::Kind::Ball;
+    const Vec2 halfExtents = book ? scale * Vec2(bookHalfWidth, bookHalfHeight) : Vec2(ballRadius, ballRadius);
+    constexpr int tries = 16;
+    Vec2 at;
+    for (int i = 0; i < tries; ++i) {
+        at.Set(random.Uniform(48.0f, w - 48.0f), base + random.Uniform(0.0f, 160.0f));
+        if (objects_->IsClear(at, halfExtents)) break;
     }
+    ++drops_;
+    if (book) ++books_;
+    const int look = random.Int(0, (book ? bookLooks : ballLooks) - 1);
+    objects_->Create(kind, at, book ? bookMaterial_ : ballMaterial_, look, scale);
 }
 
 void GettingStartedObjects::ApplyPreset(int preset) {

@@ -2,13 +2,14 @@
 #include "gs_objects.h"
 
 #include <algorithm>
+#include <unordered_set>
+#include <vector>
 
 namespace tumble::games {
 
 ToyObjectWorld::ToyObjectWorld(float width, float height, float gravity)
-    : width_(width), height_(height), world_(std::make_unique<World>(Vec2(0.0f, -gravity))) {
-    CreateWorldEdges(*world_, width_, height_);
-}
+    : width_(width), height_(height), world_(std::make_unique<World>(Vec2(0.0f, -gravity))),
+      edges_(CreateWorldEdges(*world_, width_, height_)) {}
 
 ToyObjectWorld::~ToyObjectWorld() {
     Clear();
@@ -72,11 +73,55 @@ float ToyObjectWorld::MaxPenetration() const {
     return deepest;
 }
 
-float ToyObjectWorld::Top() const {
+namespace {
+
+// Whether a box overlaps any dynamic object's own box (the broad phase reports fattened boxes, which are larger).
+class ObjectOverlap : public QueryCallback {
+  public:
+    explicit ObjectOverlap(const AABB& box) : box_(box) {}
+    bool ReportFixture(Fixture* fixture) override {
+        const Body* body = fixture->GetBody();
+        if (body->GetType() != dynamicBody) return true;
+        AABB own;
+        fixture->GetShape()->ComputeAABB(&own, body->GetTransform(), 0);
+        if (!TestOverlap(own, box_)) return true;
+        found = true;
+        return false;
+    }
+    bool found = false;
+
+  private:
+    AABB box_;
+};
+
+} // namespace
+
+bool ToyObjectWorld::IsClear(Vec2 centre, Vec2 halfExtents) const {
+    AABB box;
+    box.lowerBound = kit::RW2PW(centre - halfExtents);
+    box.upperBound = kit::RW2PW(centre + halfExtents);
+    ObjectOverlap query(box);
+    world_->QueryAABB(&query, box);
+    return !query.found;
+}
+
+float ToyObjectWorld::PileTop() const {
+    // The pile is what rests on the ground: the objects reached from the edges through touching contacts.
+    // Objects still falling, alone or bumping into each other, are not part of it.
     float top = 0.0f;
-    for (const ToyObject& o : objects_) {
-        const float extent = o.kind == ToyObject::Kind::Book ? 42.0f * o.scale : ballRadius * o.scale;
-        top = std::max(top, kit::PW2RW(o.body->GetPosition().y) + extent);
+    std::vector<const Body*> stack = {edges_};
+    std::unordered_set<const Body*> reached = {edges_};
+    while (!stack.empty()) {
+        const Body* body = stack.back();
+        stack.pop_back();
+        for (const ContactEdge* e = body->GetContactList(); e != nullptr; e = e->next) {
+            const Body* other = e->other;
+            if (!e->contact->IsTouching() || other->GetType() != dynamicBody || !reached.insert(other).second) continue;
+            stack.push_back(other);
+            const auto* o = static_cast<const ToyObject*>(other->GetUserData());
+            const float extent = o->kind == ToyObject::Kind::Book ? 42.0f * o->scale : ballRadius * o->scale;
+            top = std::max(top, kit::PW2RW(other->GetPosition().y) + extent);
+        }
     }
     return top;
 }

@@ -48,13 +48,18 @@ class ToyObjectWorld {
     float MaxPenetration() const;
     /// Bodies whose centre is outside the box of the edges (left of x = 0, right of x = width, below y = 0).
     int Escaped() const;
-    /// The highest point any object reaches (its centre plus its half-diagonal), px; 0 when empty.
-    float Top() const;
+    /// Whether the upright box of `halfExtents` px around `centre` px is clear of every object.
+    bool IsClear(Vec2 centre, Vec2 halfExtents) const;
+    /// The highest point of the pile (an object's centre plus its half-diagonal), px, over the objects that rest
+    /// on the edges directly or through other objects; 0 when there are none. Objects still falling are not
+    /// counted, or every drop would raise the next one.
+    float PileTop() const;
     const World& Physics() const { return *world_; }
 
   private:
     float width_, height_;
     std::unique_ptr<World> world_;
+    const Body* edges_;            // the ground and the walls
     std::list<ToyObject> objects_; // a list: bodies keep pointers to their objects
 };
 

@@ -15,7 +15,7 @@ namespace tumble::games {
 /// How the book is dropped.
 struct ManifoldExperimentSetup {
     float tilt = 0.4f;        ///< rad, counter-clockwise: the bottom-left corner lands first
-    float height = 70.0f;     ///< px, the book's centre above the ground at the start
+    float height = 90.0f;     ///< px, the book's centre above the ground at the start
     float restitution = 0.3f; ///< the book's bounciness, 0..1 (the Getting Started book's)
     float friction = 0.2f;    ///< the engine's default
     int maxTicks = 900;       ///< at most this many 1/60 s steps; the run ends early when the book sleeps

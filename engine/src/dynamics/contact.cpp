@@ -173,7 +173,12 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
                 }
             }
         }
-        // What the program sees (GetManifold, PreSolve, IsTouching) are the points of shapes that touch.
+        // What the program sees (GetManifold, PreSolve, IsTouching) are the points of shapes that touch: that
+        // overlap within their skins now, or that close the gap during this step at their present velocities. The
+        // second kind matters because the solver stops a speculative point exactly where the shapes meet, within
+        // this step: the program must hear of the touch while the approach speed is still in the bodies (2.x
+        // found such a body overlapping at the next step, with its velocity intact), or a game that sounds an
+        // impact in PreSolve never hears one.
         m_manifold = m_solverManifold;
         m_manifold.pointCount = 0;
         if (m_solverManifold.pointCount > 0) {
@@ -181,7 +186,15 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
             wm.Initialize(&m_solverManifold, xfA, m_fixtureA->GetShape()->m_radius, xfB,
                           m_fixtureB->GetShape()->m_radius);
             for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
-                if (wm.separations[i] > 0.0f) continue;
+                const float separation = wm.separations[i];
+                if (separation > 0.0f) {
+                    const Vec2 rA = wm.points[i] - bodyA->m_sweep.c;
+                    const Vec2 rB = wm.points[i] - bodyB->m_sweep.c;
+                    const Vec2 dv = bodyB->m_linearVelocity + Cross(bodyB->m_angularVelocity, rB) -
+                                    bodyA->m_linearVelocity - Cross(bodyA->m_angularVelocity, rA);
+                    const float closing = -Dot(dv, wm.normal) * speculativeTime;
+                    if (!(separation <= closing)) continue;
+                }
                 m_manifold.points[m_manifold.pointCount++] = m_solverManifold.points[i];
             }
         }
@@ -204,9 +217,9 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
     if (listener != nullptr) {
         if (!wasTouching && touching) listener->BeginContact(this);
         if (wasTouching && !touching) listener->EndContact(this);
-        // Also for a contact about to touch (speculative points only): disabling it lets the bodies pass, as a
-        // one-way platform needs. Its manifold is empty then: the program sees touching points only.
-        if (!sensor && (touching || m_solverManifold.pointCount > 0)) listener->PreSolve(this, &oldManifold);
+        // Only for touching contacts, as in 2.x. A contact that closes its gap in this step counts as touching, so
+        // a one-way platform hears of the body before the solver would stop it.
+        if (!sensor && touching) listener->PreSolve(this, &oldManifold);
     }
 }
 
