@@ -17,8 +17,9 @@ World* BuildScene(World* world) {
     return world;
 }
 
-uint64_t RunScene(int32_t steps) {
+uint64_t RunScene(int32_t steps, bool portableLanes = false) {
     World world(Vec2(0.0f, -10.0f));
+    world.SetPortableLanes(portableLanes);
     BuildScene(&world);
     scenes::Run(&world, steps);
     return world.Hash();
@@ -49,6 +50,13 @@ TEST(Determinism, AnotherWorldInBetweenChangesNothing) {
         scenes::Run(&noise, 1);
     }
     EXPECT_EQ(world.Hash(), a);
+}
+
+TEST(Determinism, SimdLanesGiveTheBitsOfThePortableLanes) {
+    // The contact solver's SIMD lanes and the portable lanes do the same float operations in the same order, so
+    // a scene with stacks, a random pile and a bullet ends bit-identical either way (a browser build or a
+    // machine without SSE2 gets the same world).
+    EXPECT_EQ(RunScene(600, true), RunScene(600, false));
 }
 
 TEST(Determinism, HashSeesAnyChange) {
