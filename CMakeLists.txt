@@ -10,6 +10,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(TUMBLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TUMBLE_BUILD_TESTS "Build the tests" ON)
 option(TUMBLE_BUILD_BENCH "Build the benchmarks" ON)
+option(TUMBLE_AVX2 "The engine's contact solver on 8-wide AVX2 lanes (the default is 4-wide SSE2, the x86-64 baseline)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/TumbleWarnings.cmake)

@@ -24,6 +24,14 @@ struct IslandRange {
     int32_t bodyCount = 0;
 };
 
+/// A contact met by the island search before one of its (awake) bodies was: that side's solver index is read once
+/// the search is over. Only speculative contacts can be met so, since touching ones bring their bodies along.
+struct ContactFixup {
+    int32_t constraint = 0;
+    bool sideB = false; ///< which side is missing
+};
+using ContactIndexFixup = ContactFixup;
+
 /// One colour's packed contacts: a range of the wide arrays.
 struct ColourRange {
     int32_t begin = 0;
@@ -35,9 +43,9 @@ struct WorldScratch {
     std::vector<BodyState> states;  // parallel to bodies
     std::vector<BodySim> sims;      // parallel to bodies
     std::vector<Contact*> contacts; // touching, enabled, non-sensor contacts of the awake set
-    std::vector<ContactConstraint> constraints;         // parallel to contacts
-    std::vector<std::array<int32_t, 2>> contactIndices; // parallel to contacts: the bodies' solver indices
-    std::vector<Joint*> joints;                         // joints of the awake set
+    std::vector<ContactConstraint> constraints;   // parallel to contacts
+    std::vector<ContactIndexFixup> contactFixups; // contacts whose other body the search had not reached
+    std::vector<Joint*> joints;                   // joints of the awake set
     std::vector<IslandRange> islands;
     std::vector<Body*> stack; // the depth-first search of the island builder
 

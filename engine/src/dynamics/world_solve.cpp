@@ -61,30 +61,21 @@ SolverBodyRef WorldSolver::SolverBodyRefOf(const Body* body) {
     return ref;
 }
 
-WorldSolver::ContactBodies WorldSolver::BodiesOf(const Contact* contact, const StepContext& context, int32_t indexA,
-                                                 int32_t indexB) {
-    ContactBodies cb;
-    cb.manifold = &contact->m_solverManifold;
-    cb.worldManifold = &contact->m_worldManifold;
-    // Awake bodies from the step's arrays; the others (static, asleep) are immovable here.
-    const auto side = [&context](const Body* b, int32_t index, Vec2* center, float* invMass, float* invI) {
-        if (index >= 0) {
-            const BodySim& sim = context.sims[index];
-            *center = sim.center0;
-            *invMass = sim.invMass;
-            *invI = sim.invI;
-        } else {
-            *center = b->m_sweep.c;
-            *invMass = 0.0f;
-            *invI = 0.0f;
-        }
-    };
-    side(contact->m_bodyA, indexA, &cb.centerA, &cb.invMassA, &cb.invIA);
-    side(contact->m_bodyB, indexB, &cb.centerB, &cb.invMassB, &cb.invIB);
-    return cb;
+ContactSide WorldSolver::SideOf(const Body* body, bool inAwakeSet) {
+    ContactSide side;
+    side.center = body->m_sweep.c;
+    side.inAwakeSet = inAwakeSet;
+    if (!inAwakeSet) return side; // static or asleep: immovable here, at rest
+    side.v = body->m_linearVelocity;
+    side.w = body->m_angularVelocity;
+    if (body->m_type == dynamicBody) {
+        side.invMass = body->m_invMass;
+        side.invI = body->m_invI;
+    }
+    return side;
 }
 
-void WorldSolver::BuildIslands(World* world) {
+void WorldSolver::BuildIslands(World* world, const StepContext& context) {
     WorldScratch& s = *world->m_scratch;
     // Reserve for this world's counts, growing geometrically: the buffers stop allocating once the counts stop
     // growing.
@@ -96,6 +87,7 @@ void WorldSolver::BuildIslands(World* world) {
     Reserve(&s.sims, maxBodies);
     Reserve(&s.contacts, maxContacts);
     Reserve(&s.constraints, maxContacts);
+    Reserve(&s.contactFixups, maxContacts);
     Reserve(&s.joints, maxJoints);
     Reserve(&s.islands, maxBodies);
     Reserve(&s.stack, maxBodies);
@@ -103,9 +95,20 @@ void WorldSolver::BuildIslands(World* world) {
     Reserve(&s.bulletBodies, maxBodies);
     s.bodies.clear();
     s.contacts.clear();
+    s.constraints.clear();
+    s.contactFixups.clear();
     s.joints.clear();
     s.islands.clear();
     s.stack.clear();
+
+    // A body gets its solver index when the search first reaches it; joining an awake island wakes it (without
+    // restarting its sleep timer).
+    const auto reach = [&s](Body* body) {
+        body->m_flags |= Body::e_islandFlag | Body::e_awakeFlag;
+        body->m_islandIndex = static_cast<int32_t>(s.bodies.size());
+        s.bodies.push_back(body);
+        s.stack.push_back(body);
+    };
 
     // Depth-first search from every awake, enabled, non-static body not yet in an island. Static bodies have no
     // state and do not connect islands: a pile on the ground is not one island with every other pile.
@@ -116,15 +119,10 @@ void WorldSolver::BuildIslands(World* world) {
 
         IslandRange island;
         island.bodyBegin = static_cast<int32_t>(s.bodies.size());
-        s.stack.push_back(seed);
-        seed->m_flags |= Body::e_islandFlag;
+        reach(seed);
         while (!s.stack.empty()) {
             Body* b = s.stack.back();
             s.stack.pop_back();
-            b->m_islandIndex = static_cast<int32_t>(s.bodies.size());
-            s.bodies.push_back(b);
-            // Joining an awake island wakes a body (without restarting its sleep timer).
-            b->m_flags |= Body::e_awakeFlag;
 
             for (ContactEdge* ce = b->m_contactList; ce != nullptr; ce = ce->next) {
                 Contact* contact = ce->contact;
@@ -134,11 +132,24 @@ void WorldSolver::BuildIslands(World* world) {
                 if ((contact->m_flags & Contact::e_sensorFlag) != 0) continue;
                 s.contacts.push_back(contact);
                 contact->m_flags |= Contact::e_islandFlag;
-                if (!contact->IsTouching()) continue;
                 Body* other = ce->other;
-                if ((other->m_flags & Body::e_islandFlag) != 0 || other->GetType() == staticBody) continue;
-                s.stack.push_back(other);
-                other->m_flags |= Body::e_islandFlag;
+                const bool otherStatic = other->GetType() == staticBody;
+                if (contact->IsTouching() && !otherStatic && (other->m_flags & Body::e_islandFlag) == 0) reach(other);
+
+                // Prepare it now, while the contact and both bodies are in the cache. A contact whose other body
+                // the search has not reached (speculative points only: it may be reached later, from another
+                // seed, or stay asleep) is prepared once the search is over.
+                ContactConstraint& cc = s.constraints.emplace_back();
+                if (!otherStatic && other->m_islandIndex < 0) {
+                    s.contactFixups.push_back(
+                        {static_cast<int32_t>(s.constraints.size()) - 1, contact->m_bodyB == other});
+                    continue;
+                }
+                const Body* bodyA = contact->m_bodyA;
+                const Body* bodyB = contact->m_bodyB;
+                const int32_t indexA = bodyA->m_islandIndex, indexB = bodyB->m_islandIndex;
+                PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
+                                         SideOf(bodyA, indexA >= 0), indexA, SideOf(bodyB, indexB >= 0), indexB, &cc);
             }
 
             for (JointEdge* je = b->m_jointList; je != nullptr; je = je->next) {
@@ -149,12 +160,21 @@ void WorldSolver::BuildIslands(World* world) {
                 s.joints.push_back(joint);
                 joint->m_islandFlag = true;
                 if ((other->m_flags & Body::e_islandFlag) != 0 || other->GetType() == staticBody) continue;
-                s.stack.push_back(other);
-                other->m_flags |= Body::e_islandFlag;
+                reach(other);
             }
         }
         island.bodyCount = static_cast<int32_t>(s.bodies.size()) - island.bodyBegin;
         s.islands.push_back(island);
+    }
+
+    for (const ContactFixup& fixup : s.contactFixups) {
+        const Contact* contact = s.contacts[static_cast<std::size_t>(fixup.constraint)];
+        const Body* bodyA = contact->m_bodyA;
+        const Body* bodyB = contact->m_bodyB;
+        const int32_t indexA = bodyA->m_islandIndex, indexB = bodyB->m_islandIndex;
+        PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
+                                 SideOf(bodyA, indexA >= 0), indexA, SideOf(bodyB, indexB >= 0), indexB,
+                                 &s.constraints[static_cast<std::size_t>(fixup.constraint)]);
     }
 }
 
@@ -214,28 +234,19 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
     for (Joint* joint : s.joints)
         PrepareJoint(joint, context);
 
-    // Colour first (only the solver indices are needed), then prepare each contact straight into its lane.
-    const int32_t contactCount = static_cast<int32_t>(s.contacts.size());
-    s.constraints.resize(s.contacts.size());
-    s.contactIndices.resize(s.contacts.size());
+    // The contacts were prepared by the island search; colour them (the states say which bodies are dynamic),
+    // then pack each colour into SIMD lanes.
+    const int32_t contactCount = static_cast<int32_t>(s.constraints.size());
     s.graph.Reset(context->bodyCount);
     for (int32_t i = 0; i < contactCount; ++i) {
-        const Contact* c = s.contacts[static_cast<std::size_t>(i)];
-        const int32_t indexA = c->m_bodyA->m_islandIndex;
-        const int32_t indexB = c->m_bodyB->m_islandIndex;
-        s.contactIndices[static_cast<std::size_t>(i)] = {indexA, indexB};
+        const ContactConstraint& cc = s.constraints[static_cast<std::size_t>(i)];
+        const int32_t indexA = cc.indexA, indexB = cc.indexB;
         const bool dynamicA = indexA >= 0 && (context->states[indexA].flags & e_stateDynamic) != 0;
         const bool dynamicB = indexB >= 0 && (context->states[indexB].flags & e_stateDynamic) != 0;
         s.graph.Add(i, indexA, dynamicA, indexB, dynamicB);
     }
-    const auto prepare = [&s, context](int32_t i, ContactConstraint* cc) {
-        const std::array<int32_t, 2>& indices = s.contactIndices[static_cast<std::size_t>(i)];
-        PrepareContactConstraint(s.contacts[static_cast<std::size_t>(i)], *context, indices[0], indices[1], cc);
-    };
-    for (const int32_t i : s.graph.Overflow())
-        prepare(i, &s.constraints[static_cast<std::size_t>(i)]);
 
-    const auto pack = [&s, &prepare](auto* wide) {
+    const auto pack = [&s](auto* wide) {
         using Wide = typename std::remove_reference_t<decltype(*wide)>::value_type;
         using Solver = WideContactSolver<decltype(Wide::invMassA)>;
         constexpr int32_t width = decltype(Wide::invMassA)::width;
@@ -252,8 +263,8 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
             s.colours[c].begin = begin;
             s.colours[c].count = Solver::WideCount(count);
             for (int32_t k = 0; k < count; ++k) {
-                ContactConstraint cc;
-                prepare(order[static_cast<std::size_t>(k)], &cc);
+                const ContactConstraint& cc =
+                    s.constraints[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
                 Solver::WriteLane(cc, k % width, wide->data() + begin + k / width);
             }
             begin += s.colours[c].count;
@@ -368,6 +379,7 @@ void WorldSolver::StoreImpulses(World* world, StepContext* context) {
     const std::size_t count = s.contacts.size();
     for (std::size_t i = 0; i < count; ++i) {
         Contact* contact = s.contacts[i];
+        contact->m_flags &= ~Contact::e_islandFlag; // here rather than in a pass of its own: one visit per contact
         Manifold& manifold = contact->m_solverManifold;
         const ContactConstraint& cc = s.constraints[i];
         for (int32_t j = 0; j < manifold.pointCount; ++j) {
@@ -484,14 +496,13 @@ void WorldSolver::Sleep(World* world, const StepContext& context) {
 
 void WorldSolver::UpdateBroadPhase(World* world) {
     WorldScratch& s = *world->m_scratch;
-    // Move the proxies of the bodies that moved (the awake set), and clear the island flags for the next step.
+    // Move the proxies of the bodies that moved (the awake set), and clear the island flags for the next step (the
+    // contacts' were cleared by StoreImpulses).
     for (Body* b : s.bodies) {
         b->m_flags &= ~Body::e_islandFlag;
         b->m_islandIndex = -1;
         b->SynchronizeFixtures();
     }
-    for (Contact* c : s.contacts)
-        c->m_flags &= ~Contact::e_islandFlag;
     for (Joint* j : s.joints)
         j->m_islandFlag = false;
     world->m_contactManager.FindNewContacts();
@@ -499,9 +510,6 @@ void WorldSolver::UpdateBroadPhase(World* world) {
 
 void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* profile) {
     Timer timer;
-    BuildIslands(world);
-    profile->islands = timer.Lap();
-
     StepContext context;
     context.dt = dt;
     context.inv_dt = 1.0f / dt;
@@ -519,6 +527,8 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
     context.maxContactPushSpeed = world->m_contactPushSpeed;
     context.maxLinearSpeed = maxTranslation * context.inv_dt;
 
+    BuildIslands(world, context);
+    profile->islands = timer.Lap();
     PrepareBodies(world, &context);
     PrepareConstraints(world, &context);
     profile->prepare = timer.Lap();

@@ -18,19 +18,14 @@ class World;
 struct Profile;
 
 struct WorldSolver {
-    /// What the contact solver reads of a contact's bodies.
-    struct ContactBodies {
-        const Manifold* manifold;           // the solver's: touching and speculative points
-        const WorldManifold* worldManifold; // the same in world space, computed by the narrow phase
-        Vec2 centerA, centerB;
-        float invMassA, invIA, invMassB, invIB;
-    };
-    static ContactBodies BodiesOf(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB);
+    /// A contact's body as the step starts (inAwakeSet: it has, or will have this step, a solver index).
+    static ContactSide SideOf(const Body* body, bool inAwakeSet);
     static SolverBodyRef SolverBodyRefOf(const Body* body);
 
     /// The awake set: islands of awake bodies connected by touching contacts and joints (depth-first search,
-    /// Section 6.5.4), their contacts and joints; gives each body its solver index.
-    static void BuildIslands(World* world);
+    /// Section 6.5.4), their contacts and joints; gives each body its solver index. Each contact is prepared
+    /// (ContactConstraint) as the search meets it, while the contact and its bodies are in the cache.
+    static void BuildIslands(World* world, const StepContext& context);
     /// The soft step over the awake set, then sleep, continuous collision and the broad-phase update.
     static void Step(World* world, float dt, int32_t subStepCount, Profile* profile);
 

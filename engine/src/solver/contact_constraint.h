@@ -21,6 +21,8 @@
 namespace tumble {
 
 class Contact;
+struct Manifold;
+struct WorldManifold;
 
 struct ContactConstraintPoint {
     Vec2 anchorA, anchorB;            ///< the point relative to each centre of mass, at the start of the step (m)
@@ -47,12 +49,24 @@ struct ContactConstraint {
     int32_t pointCount = 0;
 };
 
+/// One side of a contact: its body as the step starts, as the contact solver sees it.
+struct ContactSide {
+    Vec2 center;
+    Vec2 v;
+    float w = 0.0f;
+    float invMass = 0.0f, invI = 0.0f;
+    bool inAwakeSet = false; ///< has a solver index this step; otherwise it is immovable here (static, asleep)
+};
+
 /// The allowed overlap (m): contacts push only past it, so that a resting contact keeps its manifold points.
 inline constexpr float contactSlop = linearSlop;
 
-/// Fills a constraint from a touching contact's manifold at the bodies' current transforms.
-void PrepareContactConstraint(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB,
-                              ContactConstraint* constraint);
+/// Fills a constraint from a contact's solver manifold (touching and speculative points) and its world form (the
+/// narrow phase's, at the transforms the step starts from), with its bodies as the step starts. indexA / indexB
+/// are the solver indices (-1: static or asleep).
+void PrepareContactConstraint(const Contact* contact, const Manifold& manifold, const WorldManifold& worldManifold,
+                              const StepContext& context, const ContactSide& a, int32_t indexA, const ContactSide& b,
+                              int32_t indexB, ContactConstraint* constraint);
 
 // The scalar solver, for the overflow (contacts that fit no colour). The relax pass (useBias false) ends a
 // substep: it adds each point's accumulated impulse to its step total.

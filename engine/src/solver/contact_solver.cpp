@@ -8,11 +8,9 @@
 
 namespace tumble {
 
-void PrepareContactConstraint(const Contact* contact, const StepContext& context, int32_t indexA, int32_t indexB,
-                              ContactConstraint* cc) {
-    const WorldSolver::ContactBodies bodies = WorldSolver::BodiesOf(contact, context, indexA, indexB);
-    const Manifold& manifold = *bodies.manifold;
-    const WorldManifold& wm = *bodies.worldManifold;
+void PrepareContactConstraint(const Contact* contact, const Manifold& manifold, const WorldManifold& wm,
+                              const StepContext& context, const ContactSide& a, int32_t indexA, const ContactSide& b,
+                              int32_t indexB, ContactConstraint* cc) {
 
     cc->indexA = indexA;
     cc->indexB = indexB;
@@ -21,17 +19,15 @@ void PrepareContactConstraint(const Contact* contact, const StepContext& context
     cc->restitution = contact->GetRestitution();
     cc->tangentSpeed = contact->GetTangentSpeed();
     cc->pointCount = manifold.pointCount;
-    cc->invMassA = bodies.invMassA;
-    cc->invIA = bodies.invIA;
-    cc->invMassB = bodies.invMassB;
-    cc->invIB = bodies.invIB;
+    cc->invMassA = a.invMass;
+    cc->invIA = a.invI;
+    cc->invMassB = b.invMass;
+    cc->invIB = b.invI;
     // Stiffer against static bodies, so that a stack is not pushed into the ground.
-    cc->softness = (indexA < 0 || indexB < 0) ? context.staticSoftness : context.contactSoftness;
+    cc->softness = (!a.inAwakeSet || !b.inAwakeSet) ? context.staticSoftness : context.contactSoftness;
 
-    const BodyState& stateA = indexA >= 0 ? context.states[indexA] : identityBodyState;
-    const BodyState& stateB = indexB >= 0 ? context.states[indexB] : identityBodyState;
     const float warmScale = context.enableWarmStarting ? context.dtRatio : 0.0f;
-    const float mA = cc->invMassA, iA = cc->invIA, mB = cc->invMassB, iB = cc->invIB;
+    const float mA = a.invMass, iA = a.invI, mB = b.invMass, iB = b.invI;
     const Vec2 normal = cc->normal;
     const Vec2 tangent = Cross(normal, 1.0f);
 
@@ -42,8 +38,8 @@ void PrepareContactConstraint(const Contact* contact, const StepContext& context
         const ManifoldPoint& mp = manifold.points[j];
         cp.normalImpulse = warmScale * mp.normalImpulse;
         cp.tangentImpulse = warmScale * mp.tangentImpulse;
-        const Vec2 rA = wm.points[j] - bodies.centerA;
-        const Vec2 rB = wm.points[j] - bodies.centerB;
+        const Vec2 rA = wm.points[j] - a.center;
+        const Vec2 rB = wm.points[j] - b.center;
         cp.anchorA = rA;
         cp.anchorB = rB;
         cp.baseSeparation = wm.separations[j] - Dot(rB - rA, normal);
@@ -57,8 +53,8 @@ void PrepareContactConstraint(const Contact* contact, const StepContext& context
         const float kTangent = mA + mB + iA * rtA * rtA + iB * rtB * rtB;
         cp.tangentMass = kTangent > 0.0f ? 1.0f / kTangent : 0.0f;
 
-        const Vec2 vrA = stateA.v + Cross(stateA.w, rA);
-        const Vec2 vrB = stateB.v + Cross(stateB.w, rB);
+        const Vec2 vrA = a.v + Cross(a.w, rA);
+        const Vec2 vrB = b.v + Cross(b.w, rB);
         cp.relativeVelocity = Dot(normal, vrB - vrA);
     }
 }

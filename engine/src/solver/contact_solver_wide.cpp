@@ -95,6 +95,31 @@ inline void Scatter<simd::FloatW4Sse>(BodyState* states, const int32_t* indices,
 }
 #endif
 
+#if TUMBLE_HAVE_AVX2
+// AVX2: each BodyState is one octet (vx vy w flags dpx dpy dqs dqc); an 8x8 transpose turns eight bodies' octets
+// into one register per field.
+template <>
+inline WideBody<simd::FloatW8Avx> Gather<simd::FloatW8Avx>(const BodyState* states, const int32_t* indices) {
+    __m256 r[8];
+    for (int i = 0; i < 8; ++i)
+        r[i] = _mm256_loadu_ps(&LaneState<simd::FloatW8Avx>(states, indices[i])->v.x);
+    // Pairs of rows interleaved, then quads, then the two 128-bit halves exchanged.
+    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+    const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+    const __m256 q0 = _mm256_shuffle_ps(t0, t2, 0x44), q1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    const __m256 q2 = _mm256_shuffle_ps(t1, t3, 0x44), q3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    const __m256 q4 = _mm256_shuffle_ps(t4, t6, 0x44), q5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+    const __m256 q6 = _mm256_shuffle_ps(t5, t7, 0x44), q7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+    // Fields 0-3 (vx vy w flags) are the low halves, 4-7 (dpx dpy dqs dqc) the high ones; flags are not needed.
+    return WideBody<simd::FloatW8Avx>{{_mm256_permute2f128_ps(q0, q4, 0x20)}, {_mm256_permute2f128_ps(q1, q5, 0x20)},
+                                      {_mm256_permute2f128_ps(q2, q6, 0x20)}, {_mm256_permute2f128_ps(q0, q4, 0x31)},
+                                      {_mm256_permute2f128_ps(q1, q5, 0x31)}, {_mm256_permute2f128_ps(q2, q6, 0x31)},
+                                      {_mm256_permute2f128_ps(q3, q7, 0x31)}};
+}
+#endif
+
 template <typename W>
 struct Lanes {
     alignas(32) float f[W::width];

@@ -2,12 +2,13 @@
 // Three implementations of the same operations, chosen at compile time:
 //   FloatW4Sse  4 lanes of SSE2 (the x86-64 baseline; Emscripten maps it to WebAssembly SIMD128),
 //   FloatW8Avx  8 lanes of AVX2 (CMake option TUMBLE_AVX2),
-//   FloatW4Lanes 4 lanes written as plain float arrays (every other target).
+//   FloatWLanes<N> N lanes written as plain float arrays (every other target, and the reference).
 // Every operation is one IEEE single-precision operation per lane, with no fused multiply-add, so a scene gives
-// the same bits with FloatW4Sse and FloatW4Lanes. Widths 4 and 8 pack the constraints of a colour differently,
-// and so differ by float rounding only.
+// the same bits with FloatW4Sse and FloatWLanes<4>, FloatW8Avx and FloatWLanes<8>. Widths 4 and 8 pack the
+// constraints of a colour differently, and so differ by float rounding only.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__SSE2__) || defined(_M_X64)
@@ -21,53 +22,65 @@
 
 namespace tumble::simd {
 
-/// Portable lanes: the reference the intrinsic versions must match bit for bit.
-struct FloatW4Lanes {
-    static constexpr int width = 4;
-    float v[4];
+/// Portable lanes: the reference the intrinsic versions must match bit for bit, at any width.
+template <int N>
+struct FloatWLanes {
+    static constexpr int width = N;
+    float v[static_cast<std::size_t>(N)];
 
-    static FloatW4Lanes Zero() { return Splat(0.0f); }
-    static FloatW4Lanes Splat(float s) { return {{s, s, s, s}}; }
-    static FloatW4Lanes Load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+    static FloatWLanes Zero() { return Splat(0.0f); }
+    static FloatWLanes Splat(float s) {
+        FloatWLanes r;
+        for (int i = 0; i < N; ++i)
+            r.v[i] = s;
+        return r;
+    }
+    static FloatWLanes Load(const float* p) {
+        FloatWLanes r;
+        for (int i = 0; i < N; ++i)
+            r.v[i] = p[i];
+        return r;
+    }
     void Store(float* p) const {
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < N; ++i)
             p[i] = v[i];
     }
     template <typename F>
-    static FloatW4Lanes Map(const FloatW4Lanes& a, const FloatW4Lanes& b, F f) {
-        FloatW4Lanes r;
-        for (int i = 0; i < 4; ++i)
+    static FloatWLanes Map(const FloatWLanes& a, const FloatWLanes& b, F f) {
+        FloatWLanes r;
+        for (int i = 0; i < N; ++i)
             r.v[i] = f(a.v[i], b.v[i]);
         return r;
     }
-    friend FloatW4Lanes operator+(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes operator+(const FloatWLanes& a, const FloatWLanes& b) {
         return Map(a, b, [](float x, float y) { return x + y; });
     }
-    friend FloatW4Lanes operator-(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes operator-(const FloatWLanes& a, const FloatWLanes& b) {
         return Map(a, b, [](float x, float y) { return x - y; });
     }
-    friend FloatW4Lanes operator*(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes operator*(const FloatWLanes& a, const FloatWLanes& b) {
         return Map(a, b, [](float x, float y) { return x * y; });
     }
-    friend FloatW4Lanes Min(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes Min(const FloatWLanes& a, const FloatWLanes& b) {
         // The SSE semantics (second operand when unordered), so NaN lanes behave the same in both versions.
         return Map(a, b, [](float x, float y) { return x < y ? x : y; });
     }
-    friend FloatW4Lanes Max(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes Max(const FloatWLanes& a, const FloatWLanes& b) {
         return Map(a, b, [](float x, float y) { return x > y ? x : y; });
     }
     /// Lanes of a where mask > 0 (mask lanes from GreaterThan), else b.
-    friend FloatW4Lanes Select(const FloatW4Lanes& mask, const FloatW4Lanes& a, const FloatW4Lanes& b) {
-        FloatW4Lanes r;
-        for (int i = 0; i < 4; ++i)
+    friend FloatWLanes Select(const FloatWLanes& mask, const FloatWLanes& a, const FloatWLanes& b) {
+        FloatWLanes r;
+        for (int i = 0; i < N; ++i)
             r.v[i] = mask.v[i] != 0.0f ? a.v[i] : b.v[i];
         return r;
     }
     /// 1 where a > b, else 0 (used only through Select).
-    friend FloatW4Lanes GreaterThan(const FloatW4Lanes& a, const FloatW4Lanes& b) {
+    friend FloatWLanes GreaterThan(const FloatWLanes& a, const FloatWLanes& b) {
         return Map(a, b, [](float x, float y) { return x > y ? 1.0f : 0.0f; });
     }
 };
+using FloatW4Lanes = FloatWLanes<4>;
 
 #if TUMBLE_HAVE_SSE2
 struct FloatW4Sse {
@@ -123,7 +136,7 @@ using FloatW = FloatW4Lanes;
 #define TUMBLE_SIMD_IS_PORTABLE 1
 #endif
 
-/// The portable version of the same width as FloatW when one exists (width 4), for the bit-identity tests.
-using FloatWPortable = FloatW4Lanes;
+/// The portable lanes of FloatW's width (World::SetPortableLanes): the same bits as FloatW.
+using FloatWPortable = FloatWLanes<FloatW::width>;
 
 } // namespace tumble::simd
