@@ -78,7 +78,7 @@ class Contact {
 
     /// Computes the manifold for the current transforms of both bodies (the shape-pair function).
     void Evaluate(Manifold* manifold, const Transform& xfA, const Transform& xfB) const {
-        m_evaluate(manifold, this, xfA, xfB, 0.0f);
+        m_evaluate(manifold, m_shapeA, m_indexA, m_shapeB, m_indexB, xfA, xfB, 0.0f);
     }
 
   private:
@@ -90,8 +90,8 @@ class Contact {
     friend class ContactSolver;
 
     /// The narrow-phase function of one shape pair (a table entry, so no virtual call per contact).
-    using EvaluateFunction = void (*)(Manifold* manifold, const Contact* contact, const Transform& xfA,
-                                      const Transform& xfB, float margin);
+    using EvaluateFunction = void (*)(Manifold* manifold, const Shape* shapeA, int32_t indexA, const Shape* shapeB,
+                                      int32_t indexB, const Transform& xfA, const Transform& xfB, float margin);
 
     enum Flags : uint32_t {
         e_islandFlag = 0x0001,   // already in an island this step
@@ -123,8 +123,10 @@ class Contact {
     ContactEdge m_nodeB;
     Fixture* m_fixtureA = nullptr;
     Fixture* m_fixtureB = nullptr;
-    Body* m_bodyA = nullptr; // the fixtures' bodies and shape radii, kept here for the solver (fewer pointer hops)
-    Body* m_bodyB = nullptr;
+    Body* m_bodyA = nullptr; // the fixtures' bodies, shapes and shape radii, kept here for the narrow phase and the
+    Body* m_bodyB = nullptr; // solver (fewer pointer hops)
+    const Shape* m_shapeA = nullptr;
+    const Shape* m_shapeB = nullptr;
     float m_radiusA = 0.0f;
     float m_radiusB = 0.0f;
     int32_t m_indexA = 0;

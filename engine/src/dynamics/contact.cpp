@@ -19,39 +19,44 @@ namespace {
 
 // ---- The narrow-phase function of each shape pair (Section 8.1) ----
 
-void EvaluateCircles(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
-    CollideCircles(m, static_cast<const CircleShape*>(c->GetFixtureA()->GetShape()), xfA,
-                   static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+// Each takes the shapes in the table's order and the child indices (for chains).
+void EvaluateCircles(Manifold* m, const Shape* a, int32_t, const Shape* b, int32_t, const Transform& xfA,
+                     const Transform& xfB, float margin) {
+    CollideCircles(m, static_cast<const CircleShape*>(a), xfA, static_cast<const CircleShape*>(b), xfB, margin);
 }
-void EvaluatePolygonCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
-    CollidePolygonAndCircle(m, static_cast<const PolygonShape*>(c->GetFixtureA()->GetShape()), xfA,
-                            static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+void EvaluatePolygonCircle(Manifold* m, const Shape* a, int32_t, const Shape* b, int32_t, const Transform& xfA,
+                           const Transform& xfB, float margin) {
+    CollidePolygonAndCircle(m, static_cast<const PolygonShape*>(a), xfA, static_cast<const CircleShape*>(b), xfB,
+                            margin);
 }
-void EvaluatePolygons(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
-    CollidePolygons(m, static_cast<const PolygonShape*>(c->GetFixtureA()->GetShape()), xfA,
-                    static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+void EvaluatePolygons(Manifold* m, const Shape* a, int32_t, const Shape* b, int32_t, const Transform& xfA,
+                      const Transform& xfB, float margin) {
+    CollidePolygons(m, static_cast<const PolygonShape*>(a), xfA, static_cast<const PolygonShape*>(b), xfB, margin);
 }
-void EvaluateEdgeCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
-    CollideEdgeAndCircle(m, static_cast<const EdgeShape*>(c->GetFixtureA()->GetShape()), xfA,
-                         static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+void EvaluateEdgeCircle(Manifold* m, const Shape* a, int32_t, const Shape* b, int32_t, const Transform& xfA,
+                        const Transform& xfB, float margin) {
+    CollideEdgeAndCircle(m, static_cast<const EdgeShape*>(a), xfA, static_cast<const CircleShape*>(b), xfB, margin);
 }
-void EvaluateEdgePolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
-    CollideEdgeAndPolygon(m, static_cast<const EdgeShape*>(c->GetFixtureA()->GetShape()), xfA,
-                          static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+void EvaluateEdgePolygon(Manifold* m, const Shape* a, int32_t, const Shape* b, int32_t, const Transform& xfA,
+                         const Transform& xfB, float margin) {
+    CollideEdgeAndPolygon(m, static_cast<const EdgeShape*>(a), xfA, static_cast<const PolygonShape*>(b), xfB, margin);
 }
 // A chain's child is an edge with its neighbours as ghost vertices (Section 6.4.4).
-void EvaluateChainCircle(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
+void EvaluateChainCircle(Manifold* m, const Shape* a, int32_t indexA, const Shape* b, int32_t, const Transform& xfA,
+                         const Transform& xfB, float margin) {
     EdgeShape edge;
-    static_cast<const ChainShape*>(c->GetFixtureA()->GetShape())->GetChildEdge(&edge, c->GetChildIndexA());
-    CollideEdgeAndCircle(m, &edge, xfA, static_cast<const CircleShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+    static_cast<const ChainShape*>(a)->GetChildEdge(&edge, indexA);
+    CollideEdgeAndCircle(m, &edge, xfA, static_cast<const CircleShape*>(b), xfB, margin);
 }
-void EvaluateChainPolygon(Manifold* m, const Contact* c, const Transform& xfA, const Transform& xfB, float margin) {
+void EvaluateChainPolygon(Manifold* m, const Shape* a, int32_t indexA, const Shape* b, int32_t, const Transform& xfA,
+                          const Transform& xfB, float margin) {
     EdgeShape edge;
-    static_cast<const ChainShape*>(c->GetFixtureA()->GetShape())->GetChildEdge(&edge, c->GetChildIndexA());
-    CollideEdgeAndPolygon(m, &edge, xfA, static_cast<const PolygonShape*>(c->GetFixtureB()->GetShape()), xfB, margin);
+    static_cast<const ChainShape*>(a)->GetChildEdge(&edge, indexA);
+    CollideEdgeAndPolygon(m, &edge, xfA, static_cast<const PolygonShape*>(b), xfB, margin);
 }
 
-using EvaluateFn = void (*)(Manifold*, const Contact*, const Transform&, const Transform&, float);
+using EvaluateFn = void (*)(Manifold*, const Shape*, int32_t, const Shape*, int32_t, const Transform&, const Transform&,
+                            float);
 
 struct PairEntry {
     EvaluateFn evaluate;
@@ -109,8 +114,10 @@ Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, i
     c->m_fixtureB = fixtureB;
     c->m_bodyA = fixtureA->GetBody();
     c->m_bodyB = fixtureB->GetBody();
-    c->m_radiusA = fixtureA->GetShape()->m_radius;
-    c->m_radiusB = fixtureB->GetShape()->m_radius;
+    c->m_shapeA = fixtureA->GetShape();
+    c->m_shapeB = fixtureB->GetShape();
+    c->m_radiusA = c->m_shapeA->m_radius;
+    c->m_radiusB = c->m_shapeB->m_radius;
     c->m_indexA = indexA;
     c->m_indexB = indexB;
     c->m_evaluate = entry.evaluate;
@@ -139,8 +146,8 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
     bool touching = false;
     const bool wasTouching = (m_flags & e_touchingFlag) != 0;
     const bool sensor = m_fixtureA->IsSensor() || m_fixtureB->IsSensor();
-    Body* bodyA = m_fixtureA->GetBody();
-    Body* bodyB = m_fixtureB->GetBody();
+    Body* bodyA = m_bodyA;
+    Body* bodyB = m_bodyB;
     const Transform& xfA = bodyA->GetTransform();
     const Transform& xfB = bodyB->GetTransform();
 
@@ -158,7 +165,7 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
                             Abs(bodyB->m_angularVelocity) * bodyB->m_maxExtent;
         const float margin = speculativeDistance + speculativeTime * speed;
         const Manifold oldSolver = m_solverManifold;
-        m_evaluate(&m_solverManifold, this, xfA, xfB, margin);
+        m_evaluate(&m_solverManifold, m_shapeA, m_indexA, m_shapeB, m_indexB, xfA, xfB, margin);
         // Carry over the impulses of points that persist (same contact ID), for warm starting.
         for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
             ManifoldPoint& mp2 = m_solverManifold.points[i];
@@ -183,8 +190,7 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
         m_manifold.pointCount = 0;
         if (m_solverManifold.pointCount > 0) {
             WorldManifold& wm = m_worldManifold; // kept for the solver: the transforms do not change before it
-            wm.Initialize(&m_solverManifold, xfA, m_fixtureA->GetShape()->m_radius, xfB,
-                          m_fixtureB->GetShape()->m_radius);
+            wm.Initialize(&m_solverManifold, xfA, m_radiusA, xfB, m_radiusB);
             for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
                 const float separation = wm.separations[i];
                 if (separation > 0.0f) {

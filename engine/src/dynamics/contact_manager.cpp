@@ -51,17 +51,14 @@ void ContactManager::Destroy(Contact* c) {
 void ContactManager::Collide() {
     Contact* c = m_contactList;
     while (c != nullptr) {
-        Fixture* fixtureA = c->GetFixtureA();
-        Fixture* fixtureB = c->GetFixtureB();
-        const int32_t indexA = c->GetChildIndexA();
-        const int32_t indexB = c->GetChildIndexB();
-        Body* bodyA = fixtureA->GetBody();
-        Body* bodyB = fixtureB->GetBody();
+        // The contact's own copies of its bodies and proxies: the fixtures are read only to re-filter.
+        Body* bodyA = c->m_bodyA;
+        Body* bodyB = c->m_bodyB;
 
         // SetFilterData (or a joint) asked for this contact to be checked again.
         if ((c->m_flags & Contact::e_filterFlag) != 0) {
             if (!bodyB->ShouldCollide(bodyA) ||
-                (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(fixtureA, fixtureB))) {
+                (m_contactFilter != nullptr && !m_contactFilter->ShouldCollide(c->GetFixtureA(), c->GetFixtureB()))) {
                 Contact* gone = c;
                 c = gone->GetNext();
                 Destroy(gone);
@@ -79,8 +76,8 @@ void ContactManager::Collide() {
         }
 
         // The fat AABBs parted: the contact goes (Section 6.3.2).
-        const int32_t proxyIdA = fixtureA->m_proxies[indexA].proxyId;
-        const int32_t proxyIdB = fixtureB->m_proxies[indexB].proxyId;
+        const int32_t proxyIdA = static_cast<int32_t>(c->m_pairKey >> 32);
+        const int32_t proxyIdB = static_cast<int32_t>(c->m_pairKey & 0xffffffffu);
         if (!m_broadPhase.TestOverlap(proxyIdA, proxyIdB)) {
             Contact* gone = c;
             c = gone->GetNext();
