@@ -9,6 +9,22 @@ endif()
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 find_path(TUMBLE_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
+# Dear ImGui from Debian's libimgui-dev: the library (with its SDL2 platform backend) and, since the package ships
+# its SDL_Renderer backend only as an example source file, that file compiled from where the package put it (never
+# copied into this repository). It is the upstream file as packaged: built without our warning flags.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_file(TUMBLE_IMGUI_SDLRENDERER_SOURCE imgui_impl_sdlrenderer.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+if(NOT TUMBLE_IMGUI_SDLRENDERER_SOURCE)
+    message(FATAL_ERROR "libimgui-dev's SDL_Renderer backend (/usr/share/doc/libimgui-dev/examples/backends/"
+                        "imgui_impl_sdlrenderer.cpp) is missing: scripts/install-deps installs libimgui-dev")
+endif()
+find_path(TUMBLE_IMGUI_BACKENDS_DIR imgui_impl_sdlrenderer.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends REQUIRED)
+add_library(tumble_imgui STATIC ${TUMBLE_IMGUI_SDLRENDERER_SOURCE})
+target_include_directories(tumble_imgui SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS} ${TUMBLE_IMGUI_BACKENDS_DIR})
+target_link_libraries(tumble_imgui PUBLIC PkgConfig::IMGUI PRIVATE SDL2::SDL2)
+target_compile_options(tumble_imgui PRIVATE -w)
+
 file(GLOB TUMBLE_KIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB TUMBLE_KIT_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tumble/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/include/tumble/kit/*.h)
@@ -22,6 +38,8 @@ target_compile_features(tumble_kit PUBLIC cxx_std_20)
 # The kit uses the engine's header-only math (Vec2) but none of its code, so it does not link the engine.
 target_include_directories(tumble_kit PUBLIC $<TARGET_PROPERTY:tumble_engine,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(tumble_kit PRIVATE SDL2::SDL2 PkgConfig::TINYXML2 tumble_warnings)
+# A game with an interface (GameInfo::userInterface) calls ImGui itself: the headers are public, SDL's are not.
+target_link_libraries(tumble_kit PUBLIC tumble_imgui)
 target_compile_definitions(tumble_kit PRIVATE
     TUMBLE_KIT_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
     TUMBLE_KIT_BOLD_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf")

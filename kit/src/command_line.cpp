@@ -65,6 +65,14 @@ bool ParseCommandLine(int argc, const char* const* argv, RunOptions& options, st
                 return false;
             }
             parsed.keys.Append(script);
+        } else if (arg == "--mouse") {
+            if (!next(v)) return false;
+            std::string why;
+            // Several --mouse options add up to one script (a glide in one may not overlap a glide in another).
+            if (!parsed.mouse.Parse(v, why)) {
+                error = "--mouse: " + why;
+                return false;
+            }
         } else if (arg == "--screenshot") {
             if (!next(v)) return false;
             const std::size_t colon = v.find(':');
@@ -119,12 +127,14 @@ bool ParseCommandLine(int argc, const char* const* argv, RunOptions& options, st
 
 std::string Usage(const std::string& program) {
     return "usage: " + program +
-           " [--headless] [--ticks N] [--keys SPEC] [--screenshot TICK:FILE]...\n"
+           " [--headless] [--ticks N] [--keys SPEC] [--mouse SPEC] [--screenshot TICK:FILE]...\n"
            "       [--summary FILE|-] [--seed N] [--settings FILE] [--set NAME=VALUE]...\n"
            "  --headless            no window and no audio device; runs --ticks ticks as fast as it can\n"
            "  --ticks N             ticks (1/60 s) to run, then exit\n"
            "  --keys SPEC           comma-separated TICK:KEY (a press) or FROM-TO:KEY (held)\n"
            "                        keys: left right up down space enter backspace escape, letters, digits\n"
+           "  --mouse SPEC          comma-separated TICK:down:X:Y[:BUTTON], TICK:up:X:Y[:BUTTON], TICK:move:X:Y,\n"
+           "                        FROM-TO:move:X:Y (a glide), TICK:wheel:N; X, Y window pixels from the top-left\n"
            "  --screenshot T:FILE   PNG of the frame at tick T (several allowed)\n"
            "  --summary FILE|-      JSON summary at exit ('-' for stdout)\n"
            "  --seed N              seeds all randomness\n"

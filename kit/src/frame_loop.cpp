@@ -1,6 +1,7 @@
 // The frame loop and the headless runner (game.h): parse the command line, read settings, paint the
 // sprites, synthesise the sounds, then run the game at a fixed 1/60 s tick.
 #include "render_world_impl.h"
+#include "user_interface.h"
 
 #include <tumble/kit/art.h>
 #include <tumble/kit/command_line.h>
@@ -45,6 +46,42 @@ Key FromSdl(SDL_Keycode code) {
     if (code >= SDLK_a && code <= SDLK_z) return static_cast<Key>('a' + (code - SDLK_a));
     if (code >= SDLK_0 && code <= SDLK_9) return static_cast<Key>('0' + (code - SDLK_0));
     return Key::None;
+}
+
+// A window's mouse event as the game sees it; false for events that are not the mouse's.
+bool FromSdl(const SDL_Event& event, MouseEvent& out) {
+    auto button = [](Uint8 b) {
+        return b == SDL_BUTTON_RIGHT ? MouseButton::Right : b == SDL_BUTTON_MIDDLE ? MouseButton::Middle : MouseButton::Left;
+    };
+    switch (event.type) {
+        case SDL_MOUSEBUTTONDOWN:
+        case SDL_MOUSEBUTTONUP:
+            if (event.button.button != SDL_BUTTON_LEFT && event.button.button != SDL_BUTTON_RIGHT &&
+                event.button.button != SDL_BUTTON_MIDDLE)
+                return false;
+            out.action = event.type == SDL_MOUSEBUTTONDOWN ? MouseAction::Down : MouseAction::Up;
+            out.button = button(event.button.button);
+            out.x = static_cast<float>(event.button.x);
+            out.y = static_cast<float>(event.button.y);
+            return true;
+        case SDL_MOUSEMOTION:
+            out.action = MouseAction::Move;
+            out.x = static_cast<float>(event.motion.x);
+            out.y = static_cast<float>(event.motion.y);
+            return true;
+        case SDL_MOUSEWHEEL: {
+            if (event.wheel.y == 0) return false;
+            out.action = MouseAction::Wheel;
+            out.wheel = event.wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -event.wheel.y : event.wheel.y;
+            int x = 0, y = 0;
+            SDL_GetMouseState(&x, &y);
+            out.x = static_cast<float>(x);
+            out.y = static_cast<float>(y);
+            return true;
+        }
+        default:
+            return false;
+    }
 }
 
 int Fail(const std::string& program, const std::string& message) {
@@ -176,6 +213,13 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
     }
     if (headless && !rw.Create(settings.name, settings.width, settings.height, true, error))
         return Fail(program, error);
+    if (run.mouse.MaxX() >= settings.width || run.mouse.MaxY() >= settings.height)
+        return Fail(program, "--mouse: the script goes to (" + std::to_string(run.mouse.MaxX()) + ", " +
+                                 std::to_string(run.mouse.MaxY()) + "), outside the " + std::to_string(settings.width) +
+                                 " x " + std::to_string(settings.height) + " window");
+    UserInterface ui;
+    if (info.userInterface && !ui.Open(headless ? nullptr : rw.window, rw.renderer, settings.width, settings.height, error))
+        return Fail(program, error);
     bool painted = false;
     auto paintSprites = [&]() {
         if (painted) return;
@@ -220,17 +264,35 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                                      std::to_string(ticks));
 
     int tick = 0;
-    std::deque<Key> pressed; // keys from the keyboard, delivered at the next tick
+    std::deque<Key> pressed;             // keys from the keyboard, delivered at the next tick
+    std::deque<MouseEvent> mouseEvents; // the window's mouse, delivered at the next tick
     int exitCode = 0;
     auto runTick = [&]() {
         sound.BeginFrame();
         std::vector<Key> keys = run.keys.PressesAt(tick);
         keys.insert(keys.end(), pressed.begin(), pressed.end());
         pressed.clear();
+        std::vector<MouseEvent> mouse = run.mouse.EventsAt(tick);
+        bool mouseToGame = true;
+        if (headless && ui.IsOpen()) {
+            // No displayed frames headless: the interface runs once a tick, seeing the tick's scripted mouse, and
+            // takes the events that land on it.
+            for (const MouseEvent& event : mouse)
+                ui.ApplyScripted(event);
+            ui.BeginFrame();
+            mouseToGame = !ui.WantsMouse();
+            game->Interface();
+            ui.EndFrame();
+        }
+        if (!mouseToGame) mouse.clear();
+        mouse.insert(mouse.end(), mouseEvents.begin(), mouseEvents.end());
+        mouseEvents.clear();
         for (Key key : keys) {
             game->KeyPressed(key);
             if (key == Key::Escape) quit = true;
         }
+        for (const MouseEvent& event : mouse)
+            game->MouseChanged(event);
         game->Update();
         timer.Tick();
         for (const ScreenshotRequest& shot : run.screenshots)
@@ -238,6 +300,7 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                 paintSprites();
                 rw.BeginFrame();
                 game->Draw(render);
+                ui.Draw();
                 std::string why;
                 if (!render.SaveScreenshot(shot.file, why)) {
                     std::fprintf(stderr, "%s: %s\n", program.c_str(), why.c_str());
@@ -257,11 +320,14 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         while (!quit && (ticks < 0 || tick < ticks)) {
             SDL_Event event;
             while (SDL_PollEvent(&event)) {
+                ui.ProcessEvent(event);
                 if (event.type == SDL_QUIT) quit = true;
-                if (event.type == SDL_KEYDOWN) { // repeats included: the book's auto-repeat
+                if (event.type == SDL_KEYDOWN && !ui.WantsKeyboard()) { // repeats included: the book's auto-repeat
                     const Key key = FromSdl(event.key.keysym.sym);
                     if (key != Key::None) pressed.push_back(key);
                 }
+                MouseEvent mouseEvent;
+                if (FromSdl(event, mouseEvent) && !ui.WantsMouse()) mouseEvents.push_back(mouseEvent);
             }
             const Uint64 now = SDL_GetPerformanceCounter();
             owed += static_cast<double>(now - last) / static_cast<double>(frequency);
@@ -271,8 +337,14 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                 runTick();
                 owed -= 1.0 / 60.0;
             }
+            if (ui.IsOpen()) {
+                ui.BeginFrame();
+                game->Interface();
+                ui.EndFrame();
+            }
             rw.BeginFrame();
             game->Draw(render);
+            ui.Draw();
             rw.Present();
             SDL_Delay(1); // vsync paces the loop; this keeps it polite without vsync
         }
@@ -299,6 +371,7 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
         }
     }
     game.reset();
+    ui.Close();
     sound.SetSink(nullptr);
     audio.Close();
     rw.Destroy();

@@ -1,9 +1,10 @@
 // The command line every game built on the kit shares (docs/kit.md):
-//   <game> [--headless] [--ticks N] [--keys SPEC] [--screenshot TICK:FILE]...
+//   <game> [--headless] [--ticks N] [--keys SPEC] [--mouse SPEC] [--screenshot TICK:FILE]...
 //          [--summary FILE|-] [--seed N] [--settings FILE] [--set NAME=VALUE]...
 #pragma once
 
 #include <tumble/kit/keys.h>
+#include <tumble/kit/mouse.h>
 
 #include <cstdint>
 #include <string>
@@ -23,6 +24,7 @@ struct RunOptions {
     bool headless = false;                                 ///< no window, no audio device
     int ticks = -1;                                        ///< ticks to run; -1: until quit (window) or the default
     KeyScript keys;                                        ///< scripted presses by tick
+    MouseScript mouse;                                     ///< scripted mouse events by tick
     std::vector<ScreenshotRequest> screenshots;            ///< frames to save
     std::string summaryFile;                               ///< "" none, "-" stdout, else a file
     std::uint32_t seed = 1;                                ///< seeds all randomness

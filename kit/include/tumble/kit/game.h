@@ -6,6 +6,7 @@
 
 #include <tumble/kit/json.h>
 #include <tumble/kit/keys.h>
+#include <tumble/kit/mouse.h>
 #include <tumble/kit/options.h>
 #include <tumble/kit/random.h>
 #include <tumble/kit/render_world.h>
@@ -40,10 +41,17 @@ class Game {
     virtual ~Game() = default;
     /// A key press (auto-repeat included), delivered before the tick's Update. ESC also quits.
     virtual void KeyPressed(Key key) { (void)key; }
+    /// A mouse event (scripted or from the window), delivered before the tick's Update, after its keys. Events
+    /// the interface takes (over one of its windows, or a drag that began there) do not come here.
+    virtual void MouseChanged(const MouseEvent& event) { (void)event; }
     /// One fixed 1/60 s tick of the game's rules.
     virtual void Update() = 0;
     /// Draws the current state; no game rules here.
     virtual void Draw(RenderWorld& render) = 0;
+    /// Builds the game's Dear ImGui windows (GameInfo::userInterface): called once per displayed frame in a
+    /// window and once per tick in a headless run (before the tick's input), between ImGui::NewFrame and
+    /// ImGui::Render. The kit draws the result over the frame.
+    virtual void Interface() {}
     /// The state's name for the summary ("initial", "won", ...).
     virtual std::string State() const = 0;
     /// Adds the game's own fields to the summary object.
@@ -60,6 +68,7 @@ struct GameInfo {
     int defaultHeadlessTicks = 600; ///< ticks of a headless run without --ticks
     std::string demoKeys;           ///< the key script used when a run falls back to headless without --keys
     std::string headlessNote;       ///< what a fallback to headless says it does instead; "" = the default
+    bool userInterface = false;     ///< the game builds a Dear ImGui interface in Game::Interface
 };
 
 /// Runs the game with argv's command line; returns the exit code (0, or 2 for bad arguments or settings).
