@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sample.h"
+#include "sample_draw.h" // what a sample file needs besides: its DrawExtras draws with it
 
 #include <functional>
 #include <memory>

@@ -66,6 +66,8 @@ void TestbedGame::ControlsPanel() {
         m_camera.centre = m_sample->HomeCamera().centre;
         m_camera.zoom = m_sample->HomeCamera().zoom;
     }
+    // The sample's own controls first: they are what a sample is about.
+    if (ImGui::CollapsingHeader("Sample", ImGuiTreeNodeFlags_DefaultOpen)) m_sample->UpdateInterface();
     if (ImGui::CollapsingHeader("Settings", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::SliderFloat("Hertz", &m_settings.hertz, 5.0f, 240.0f, "%.0f");
         ImGui::SliderInt("Substeps", &m_settings.subSteps, 1, 16);
@@ -94,7 +96,6 @@ void TestbedGame::ControlsPanel() {
         ImGui::Checkbox("Broad-phase tree", &m_toggles.tree);
         ImGui::Checkbox("Profile", &m_toggles.profile);
     }
-    if (ImGui::CollapsingHeader("Sample", ImGuiTreeNodeFlags_DefaultOpen)) m_sample->UpdateInterface();
     ImGui::PopItemWidth();
     ImGui::End();
 }
