@@ -41,6 +41,8 @@ class Sample : public DestructionListener {
     virtual void DrawExtras(SampleDraw& draw) { (void)draw; }
     /// A key the testbed does not use itself.
     virtual void Keyboard(kit::Key key) { (void)key; }
+    /// A body the camera keeps in the middle (left and right), or null.
+    virtual const Body* FollowedBody() const { return nullptr; }
     /// The sample's own summary fields.
     virtual void Summary(kit::Json& summary) const { (void)summary; }
 

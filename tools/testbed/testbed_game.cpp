@@ -158,6 +158,7 @@ void TestbedGame::Update() {
     m_singleStep = false;
     m_sample->Step(m_settings);
     m_stats.Add(m_sample->GetWorld().GetProfile());
+    if (const Body* followed = m_sample->FollowedBody()) m_camera.centre.x = followed->GetPosition().x;
 }
 
 void TestbedGame::Draw(kit::RenderWorld& render) {
