@@ -6,7 +6,7 @@ if(NOT TARGET tumble_kit OR NOT TUMBLE_BUILD_BENCH)
     return()
 endif()
 file(GLOB TUMBLE_TESTBED_SAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/*.cpp)
-add_library(tumble_testbed OBJECT camera.cpp profile_stats.cpp sample.cpp sample_draw.cpp sample_registry.cpp
+add_library(tumble_testbed OBJECT camera.cpp profile_stats.cpp recipe_sample.cpp sample.cpp toy_box_sample.cpp sample_draw.cpp sample_registry.cpp
     testbed_game.cpp testbed_interface.cpp testbed_run.cpp ${TUMBLE_TESTBED_SAMPLES})
 target_include_directories(tumble_testbed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tumble_testbed PUBLIC Tumble::kit Tumble::engine tumble_bench_scenes PRIVATE tumble_warnings)
