@@ -162,8 +162,9 @@ void TestbedGame::Update() {
 }
 
 void TestbedGame::Draw(kit::RenderWorld& render) {
+    // The frame was cleared before Draw with the kit's colour; the testbed's own is laid over the whole window.
     render.SetBackground("");
-    render.SetClearColor({22, 24, 30, 255});
+    render.FillRect({0.0f, 0.0f}, {m_camera.width, m_camera.height}, {22, 24, 30, 255});
     SampleDraw draw(render, m_camera);
     std::uint32_t flags = 0;
     if (m_toggles.shapes) flags |= tumble::Draw::e_shapeBit;
@@ -285,6 +286,13 @@ void TestbedGame::Summary(kit::Json& summary) const {
     summary.Set("step_ms_max", m_stats.Max().step);
     summary.Set("nonfinite", nonFinite);
     summary.Set("lost", lost);
+    if (const MouseJoint* drag = sample.GetMouseJoint()) {
+        // A drag still held at the end: where the grabbed point is and where the cursor holds it (m).
+        summary.Set("drag_x", drag->GetAnchorB().x);
+        summary.Set("drag_y", drag->GetAnchorB().y);
+        summary.Set("target_x", drag->GetTarget().x);
+        summary.Set("target_y", drag->GetTarget().y);
+    }
     kit::Json own = kit::Json::Object();
     sample.Summary(own);
     summary.Set("sample_fields", std::move(own));
