@@ -1,6 +1,8 @@
 // The launcher's list: a card per program with its title, chapter and keys.
 #include "launcher.h"
 
+#include <algorithm>
+
 namespace tumble::games {
 
 void LauncherObjects::Draw(kit::RenderWorld& render) {
@@ -8,7 +10,9 @@ void LauncherObjects::Draw(kit::RenderWorld& render) {
     render.DrawTextTop("Tumble", {60.0f, 40.0f}, {56.0f, {255, 236, 170, 255}, kit::Align::Left, true, true});
     render.DrawTextTop("The programs of Introduction to Game Physics with Box2D (Ian Parberry)", {62.0f, 108.0f},
                        {20.0f, {210, 218, 240, 255}, kit::Align::Left, false, true});
-    const float top = 160.0f, row = 88.0f;
+    // Rows of 88 px while they fit above the status line; closer when the list grows.
+    const float top = 160.0f;
+    const float row = std::min(88.0f, (h - top - 56.0f) / static_cast<float>(std::max<std::size_t>(items_.size(), 1)));
     for (std::size_t i = 0; i < items_.size(); ++i) {
         const Item& item = items_[i];
         const bool built = !item.path.empty(), chosen = static_cast<int>(i) == selected_;

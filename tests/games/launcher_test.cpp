@@ -20,7 +20,7 @@ TEST(Launcher, HeadlessRunsEveryDemoAndSaysWhere) {
 
 TEST(Launcher, ListsTheBooksPrograms) {
     const auto& list = tumble::games::Catalogue();
-    ASSERT_EQ(list.size(), 6u);
+    ASSERT_EQ(list.size(), 7u);
     EXPECT_EQ(list[0].program, "pool");
     EXPECT_EQ(list[1].program, "ballspring");
     for (const auto& entry : list) {

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace tumble::testbed {
@@ -136,8 +137,12 @@ void TestbedGame::ProfileOverlay() {
         }
         ImGui::EndTable();
     }
-    // The graph: the whole step, and its two big parts, over the last steps on one scale.
-    const float top = std::max(0.1f, 1.25f * max.step);
+    // The graph: the whole step, and its two big parts, over the last steps on one scale: that of the steps shown
+    // (the all-time maximum is usually the first step, which allocates, and would flatten the rest).
+    float shown = 0.0f;
+    for (float ms : m_stats.StepHistory())
+        shown = std::max(shown, ms);
+    const float top = std::max(0.01f, 1.25f * shown);
     auto plot = [top](const char* label, const std::vector<float>& history) {
         if (history.empty()) return;
         ImGui::PlotLines(label, history.data(), static_cast<int>(history.size()), 0, nullptr, 0.0f, top,
