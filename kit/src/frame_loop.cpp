@@ -51,7 +51,9 @@ Key FromSdl(SDL_Keycode code) {
 // A window's mouse event as the game sees it; false for events that are not the mouse's.
 bool FromSdl(const SDL_Event& event, MouseEvent& out) {
     auto button = [](Uint8 b) {
-        return b == SDL_BUTTON_RIGHT ? MouseButton::Right : b == SDL_BUTTON_MIDDLE ? MouseButton::Middle : MouseButton::Left;
+        return b == SDL_BUTTON_RIGHT    ? MouseButton::Right
+               : b == SDL_BUTTON_MIDDLE ? MouseButton::Middle
+                                        : MouseButton::Left;
     };
     switch (event.type) {
         case SDL_MOUSEBUTTONDOWN:
@@ -218,7 +220,8 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                                  std::to_string(run.mouse.MaxY()) + "), outside the " + std::to_string(settings.width) +
                                  " x " + std::to_string(settings.height) + " window");
     UserInterface ui;
-    if (info.userInterface && !ui.Open(headless ? nullptr : rw.window, rw.renderer, settings.width, settings.height, error))
+    if (info.userInterface &&
+        !ui.Open(headless ? nullptr : rw.window, rw.renderer, settings.width, settings.height, error))
         return Fail(program, error);
     bool painted = false;
     auto paintSprites = [&]() {
@@ -264,7 +267,7 @@ int RunGame(int argc, const char* const* argv, const GameInfo& info) {
                                      std::to_string(ticks));
 
     int tick = 0;
-    std::deque<Key> pressed;             // keys from the keyboard, delivered at the next tick
+    std::deque<Key> pressed;            // keys from the keyboard, delivered at the next tick
     std::deque<MouseEvent> mouseEvents; // the window's mouse, delivered at the next tick
     int exitCode = 0;
     auto runTick = [&]() {

@@ -80,10 +80,10 @@ bool MouseScript::Parse(std::string_view spec, std::string& error) {
         parsedItem.text = item;
         const std::string_view when = fields[0];
         const std::size_t dash = when.find('-');
-        const bool ticksOk = dash == std::string_view::npos
-                                 ? ParseInt(when, parsedItem.from) && ParseInt(when, parsedItem.to)
-                                 : ParseInt(when.substr(0, dash), parsedItem.from) &&
-                                       ParseInt(when.substr(dash + 1), parsedItem.to);
+        const bool ticksOk =
+            dash == std::string_view::npos
+                ? ParseInt(when, parsedItem.from) && ParseInt(when, parsedItem.to)
+                : ParseInt(when.substr(0, dash), parsedItem.from) && ParseInt(when.substr(dash + 1), parsedItem.to);
         if (!ticksOk || parsedItem.from < 0 || parsedItem.to < parsedItem.from) {
             error = "bad tick '" + std::string(when) + "' in mouse script item '" + item +
                     "' (want TICK or FROM-TO, FROM <= TO, non-negative)";
@@ -108,8 +108,8 @@ bool MouseScript::Parse(std::string_view spec, std::string& error) {
             const bool button = event.action != MouseAction::Move;
             if (fields.size() < 4 || fields.size() > (button ? 5u : 4u)) {
                 error = "mouse script item '" + item + "' wants " +
-                        (button ? "TICK:" + action + ":X:Y[:left|right|middle]" : std::string("TICK:move:X:Y")) +
-                        " (" + want + ")";
+                        (button ? "TICK:" + action + ":X:Y[:left|right|middle]" : std::string("TICK:move:X:Y")) + " (" +
+                        want + ")";
                 return false;
             }
             int x = 0, y = 0;
@@ -210,7 +210,8 @@ bool MouseScript::Resolve(const std::vector<Item>& items, std::vector<TimedEvent
             events.push_back({item->from + k - 1, move});
         }
     }
-    std::stable_sort(events.begin(), events.end(), [](const TimedEvent& a, const TimedEvent& b) { return a.tick < b.tick; });
+    std::stable_sort(events.begin(), events.end(),
+                     [](const TimedEvent& a, const TimedEvent& b) { return a.tick < b.tick; });
     // Wheel events happen at the cursor: give them the position of the latest event before them.
     float x = 0.0f, y = 0.0f;
     for (TimedEvent& e : events) {
@@ -227,8 +228,8 @@ bool MouseScript::Resolve(const std::vector<Item>& items, std::vector<TimedEvent
 
 std::vector<MouseEvent> MouseScript::EventsAt(int tick) const {
     std::vector<MouseEvent> out;
-    auto it = std::lower_bound(events_.begin(), events_.end(), tick,
-                               [](const TimedEvent& e, int t) { return e.tick < t; });
+    auto it =
+        std::lower_bound(events_.begin(), events_.end(), tick, [](const TimedEvent& e, int t) { return e.tick < t; });
     for (; it != events_.end() && it->tick == tick; ++it)
         out.push_back(it->event);
     return out;

@@ -117,8 +117,18 @@ TEST(MouseScript, AGlideMovesEveryTickInAStraightLineFromWhereTheCursorIs) {
 }
 
 TEST(MouseScript, BadItemsAreRejectedAndNamed) {
-    const char* bad[] = {"10",           "x:down:1:1", "3:click:1:1", "3:down:1",    "3:down:-1:4", "3:down:1:4:thumb",
-                         "3-5:down:1:1", "5-3:move:1:1", "3:wheel:0",  "3:wheel:x",   "3:move:1:2:3", "3:down:a:b",
+    const char* bad[] = {"10",
+                         "x:down:1:1",
+                         "3:click:1:1",
+                         "3:down:1",
+                         "3:down:-1:4",
+                         "3:down:1:4:thumb",
+                         "3-5:down:1:1",
+                         "5-3:move:1:1",
+                         "3:wheel:0",
+                         "3:wheel:x",
+                         "3:move:1:2:3",
+                         "3:down:a:b",
                          "1-5:move:1:1,3-6:move:2:2"};
     for (const char* spec : bad) {
         MouseScript script;
@@ -137,9 +147,10 @@ TEST(MouseScript, BadItemsAreRejectedAndNamed) {
 
 TEST(MouseScript, TheFrameLoopDeliversItBeforeUpdate) {
     const std::string summary = Temp("summary.json");
-    ASSERT_EQ(RunPointer(Info(false), {"--headless", "--ticks", "8", "--mouse", "2:down:10:20,3-4:move:30:40,5:up:30:40",
-                                "--mouse", "6:wheel:3", "--summary", summary}),
-              0);
+    ASSERT_EQ(
+        RunPointer(Info(false), {"--headless", "--ticks", "8", "--mouse", "2:down:10:20,3-4:move:30:40,5:up:30:40",
+                                 "--mouse", "6:wheel:3", "--summary", summary}),
+        0);
     EXPECT_NE(Read(summary).find("down@2:10,20 move@3:20,30 move@4:30,40 up@5:30,40 wheel@6:30,40:3 "),
               std::string::npos)
         << Read(summary);
@@ -157,9 +168,10 @@ TEST(MouseScript, BadScriptsAndPositionsOutsideTheWindowExitWithCode2) {
 TEST(MouseScript, AClickOnTheInterfaceReachesItsButtonAndNotTheGame) {
     const std::string summary = Temp("summary.json");
     // The button spans about (108..228, 35..65); the second click is on the game's own area.
-    ASSERT_EQ(RunPointer(Info(true), {"--headless", "--ticks", "12", "--mouse", "3:down:150:50,5:up:150:50,8:down:20:100,"
-                                                                         "10:up:20:100",
-                               "--summary", summary}),
+    ASSERT_EQ(RunPointer(Info(true), {"--headless", "--ticks", "12", "--mouse",
+                                      "3:down:150:50,5:up:150:50,8:down:20:100,"
+                                      "10:up:20:100",
+                                      "--summary", summary}),
               0);
     const std::string text = Read(summary);
     EXPECT_NE(text.find("\"clicks\": 1"), std::string::npos) << text;
@@ -168,8 +180,12 @@ TEST(MouseScript, AClickOnTheInterfaceReachesItsButtonAndNotTheGame) {
 
 TEST(MouseScript, TheInterfaceIsDrawnTheSameInTwoRuns) {
     const std::string a = Temp("a.png"), b = Temp("b.png");
-    ASSERT_EQ(RunPointer(Info(true), {"--headless", "--ticks", "6", "--mouse", "2:move:150:50", "--screenshot", "5:" + a}), 0);
-    ASSERT_EQ(RunPointer(Info(true), {"--headless", "--ticks", "6", "--mouse", "2:move:150:50", "--screenshot", "5:" + b}), 0);
+    ASSERT_EQ(
+        RunPointer(Info(true), {"--headless", "--ticks", "6", "--mouse", "2:move:150:50", "--screenshot", "5:" + a}),
+        0);
+    ASSERT_EQ(
+        RunPointer(Info(true), {"--headless", "--ticks", "6", "--mouse", "2:move:150:50", "--screenshot", "5:" + b}),
+        0);
     const std::string pa = Read(a);
     ASSERT_FALSE(pa.empty());
     EXPECT_EQ(pa, Read(b)) << "byte-identical";

@@ -37,11 +37,11 @@ TEST(CommandLine, AnUnknownSampleExitsWith2AndTheList) {
 
 TEST(CommandLine, BadArgumentsExitWith2) {
     const std::vector<std::vector<std::string>> bad = {
-        {"--sample"},                                   // no value
-        {"--headless", "--mouse", "5:grab:10:10"},      // unknown action
-        {"--headless", "--mouse", "5:down:1280:10"},    // outside the 1280 x 720 window
-        {"--headless", "--keys", "5:shift"},            // unknown key
-        {"--headless", "--set", "substeps=0"},          // out of range
+        {"--sample"},                                                // no value
+        {"--headless", "--mouse", "5:grab:10:10"},                   // unknown action
+        {"--headless", "--mouse", "5:down:1280:10"},                 // outside the 1280 x 720 window
+        {"--headless", "--keys", "5:shift"},                         // unknown key
+        {"--headless", "--set", "substeps=0"},                       // out of range
         {"--headless", "--ticks", "10", "--screenshot", "10:x.png"}, // not before --ticks
     };
     for (const std::vector<std::string>& args : bad) {

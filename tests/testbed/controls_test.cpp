@@ -12,7 +12,7 @@ TEST(Controls, AMouseDragPullsTheBodyUnderTheCursorTowardsTheCursor) {
     // at (-16, 9.5) m: window pixel (276, 318). The cursor presses there at tick 20 (after the stacks settle) and
     // glides to (444, 192), the world point (-10, 14), holding the button to the end.
     const RunResult run = RunTestbedWith({"--headless", "--sample", "Shapes/Box stacks", "--ticks", "150", "--mouse",
-                                    "20:down:276:318,21-60:move:444:192"});
+                                          "20:down:276:318,21-60:move:444:192"});
     ASSERT_EQ(run.code, 0) << run.summary;
     ASSERT_NE(run.Field("drag_x"), "") << "the press grabbed a body: " << run.summary;
     const double tx = run.Number("target_x"), ty = run.Number("target_y");
@@ -24,14 +24,15 @@ TEST(Controls, AMouseDragPullsTheBodyUnderTheCursorTowardsTheCursor) {
 }
 
 TEST(Controls, APressOnEmptySpaceGrabsNothing) {
-    const RunResult run = RunTestbedWith(
-        {"--headless", "--sample", "Shapes/Box stacks", "--ticks", "40", "--mouse", "20:down:640:100,21-30:move:600:120"});
+    const RunResult run = RunTestbedWith({"--headless", "--sample", "Shapes/Box stacks", "--ticks", "40", "--mouse",
+                                          "20:down:640:100,21-30:move:600:120"});
     ASSERT_EQ(run.code, 0);
     EXPECT_EQ(run.Field("drag_x"), "");
 }
 
 TEST(Controls, PausedASingleStepAdvancesExactlyOneStep) {
-    const RunResult paused = RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "30", "--set", "paused=1"});
+    const RunResult paused =
+        RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "30", "--set", "paused=1"});
     ASSERT_EQ(paused.code, 0);
     EXPECT_EQ(paused.Number("steps"), 0);
     EXPECT_EQ(paused.Field("state"), "paused");
@@ -45,7 +46,8 @@ TEST(Controls, PausedASingleStepAdvancesExactlyOneStep) {
         {"--headless", "--sample", "Shapes/Circles", "--ticks", "30", "--set", "paused=1", "--keys", "10:o,11:o"});
     EXPECT_EQ(twice.Number("steps"), 2);
     // P pauses at tick 5 and runs again at tick 10: ticks 0-4 and 10-29 step.
-    const RunResult toggled = RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "30", "--keys", "5:p,10:p"});
+    const RunResult toggled =
+        RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "30", "--keys", "5:p,10:p"});
     EXPECT_EQ(toggled.Number("steps"), 25);
 }
 
@@ -61,11 +63,14 @@ TEST(Controls, AClickOnThePanelsPauseButtonPauses) {
 }
 
 TEST(Controls, RestartAndNextSampleRebuild) {
-    const RunResult restarted = RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "50", "--keys", "40:r"});
+    const RunResult restarted =
+        RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "50", "--keys", "40:r"});
     EXPECT_EQ(restarted.Number("steps"), 10) << "R rebuilds the sample before tick 40's step";
-    const RunResult next = RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "5", "--keys", "1:n"});
+    const RunResult next =
+        RunTestbedWith({"--headless", "--sample", "Shapes/Circles", "--ticks", "5", "--keys", "1:n"});
     EXPECT_EQ(next.Field("sample"), "Shapes/Compound");
-    const RunResult previous = RunTestbedWith({"--headless", "--sample", "Benchmark/book_drop", "--ticks", "5", "--keys", "1:b"});
+    const RunResult previous =
+        RunTestbedWith({"--headless", "--sample", "Benchmark/book_drop", "--ticks", "5", "--keys", "1:b"});
     EXPECT_EQ(previous.Field("sample"), "Shapes/Polygons") << "B from the first sample wraps round to the last";
 }
 
@@ -116,8 +121,8 @@ TEST(Controls, TheWheelZoomsAboutTheCursor) {
 
 TEST(Controls, ScreenshotsWithTheInterfaceAreByteIdenticalBetweenRuns) {
     const std::string a = Temp("a.png"), b = Temp("b.png");
-    const std::vector<std::string> args = {"--headless", "--sample", "Joints/Revolute", "--ticks", "40", "--mouse",
-                                           "5:move:700:300,20-30:move:1100:130"};
+    const std::vector<std::string> args = {
+        "--headless", "--sample", "Joints/Revolute", "--ticks", "40", "--mouse", "5:move:700:300,20-30:move:1100:130"};
     std::vector<std::string> first = args, second = args;
     first.insert(first.end(), {"--screenshot", "39:" + a});
     second.insert(second.end(), {"--screenshot", "39:" + b});

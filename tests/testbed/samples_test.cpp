@@ -60,8 +60,8 @@ TEST(Samples, AtLeastFortyInTheCategoriesOfTheIssueWithUniqueNames) {
         EXPECT_TRUE(names.insert(entry.FullName()).second) << "twice: " << entry.FullName();
         categories.insert(entry.category);
     }
-    for (const char* category : {"Shapes", "Joints", "Collision", "Continuous", "Dynamics", "Demos", "Benchmark",
-                                 "Book", "Exercises"})
+    for (const char* category :
+         {"Shapes", "Joints", "Collision", "Continuous", "Dynamics", "Demos", "Benchmark", "Book", "Exercises"})
         EXPECT_TRUE(categories.count(category)) << category;
     int joints = 0;
     for (const SampleEntry& entry : samples)

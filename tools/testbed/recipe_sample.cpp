@@ -44,7 +44,8 @@ RecipeSample::RecipeSample(const SampleContext& context, bench::Scene recipe, bo
         // The whole built scene between the panels (about 800 x 640 px of the 1280 x 720 window).
         const Vec2 size = frame.upperBound - frame.lowerBound;
         m_camera.centre = frame.GetCenter();
-        m_camera.zoom = std::clamp(std::min(760.0f / std::max(size.x, 1.0f), 600.0f / std::max(size.y, 1.0f)), 1.0f, 60.0f);
+        m_camera.zoom =
+            std::clamp(std::min(760.0f / std::max(size.x, 1.0f), 600.0f / std::max(size.y, 1.0f)), 1.0f, 60.0f);
         m_camera.centre.y += 20.0f / m_camera.zoom; // room for the status lines at the top
     }
     m_bounds.lowerBound.Set(m_recipe.bounds.lower.x, m_recipe.bounds.lower.y);

@@ -36,10 +36,11 @@ int FindSample(const std::string& fullName);
 #define TUMBLE_SAMPLE_CONCAT2(a, b) a##b
 #define TUMBLE_SAMPLE_CONCAT(a, b) TUMBLE_SAMPLE_CONCAT2(a, b)
 /// Registers `Class` (a Sample with a constructor taking const SampleContext&) as "category/name".
-#define TUMBLE_SAMPLE(category, name, Class)                                                                  \
-    namespace {                                                                                                \
-    const bool TUMBLE_SAMPLE_CONCAT(registered_, Class) = ::tumble::testbed::RegisterSample(                   \
-        {category, name, [](const ::tumble::testbed::SampleContext& context) -> std::unique_ptr<::tumble::testbed::Sample> { \
-             return std::make_unique<Class>(context);                                                          \
-         }});                                                                                                  \
+#define TUMBLE_SAMPLE(category, name, Class)                                                                           \
+    namespace {                                                                                                        \
+    const bool TUMBLE_SAMPLE_CONCAT(registered_, Class) = ::tumble::testbed::RegisterSample(                           \
+        {category, name,                                                                                               \
+         [](const ::tumble::testbed::SampleContext& context) -> std::unique_ptr<::tumble::testbed::Sample> {           \
+             return std::make_unique<Class>(context);                                                                  \
+         }});                                                                                                          \
     }

@@ -102,9 +102,9 @@ void TestbedGame::KeyPressed(kit::Key key) {
             break;
     }
     if (key >= Key::Num0 && key <= Key::Num9) {
-        bool* toggles[] = {&m_toggles.panels,        &m_toggles.shapes,  &m_toggles.joints,   &m_toggles.aabbs,
-                           &m_toggles.centres,       &m_toggles.contactPoints, &m_toggles.normals, &m_toggles.impulses,
-                           &m_toggles.tree,          &m_toggles.profile};
+        bool* toggles[] = {&m_toggles.panels,  &m_toggles.shapes,        &m_toggles.joints,  &m_toggles.aabbs,
+                           &m_toggles.centres, &m_toggles.contactPoints, &m_toggles.normals, &m_toggles.impulses,
+                           &m_toggles.tree,    &m_toggles.profile};
         bool& toggle = *toggles[static_cast<int>(key) - static_cast<int>(Key::Num0)];
         toggle = !toggle;
         return;

@@ -38,7 +38,13 @@ kit::GameInfo TestbedInfo() {
     info.defaultHeadlessTicks = 120;
     info.headlessNote = "running the sample headless for 120 ticks (--sample NAME, --screenshot TICK:FILE to see it)";
     info.options = {
-        {"sample", Kind::String, defaultSample, 0, 0, {}, "the sample to start (also --sample NAME; --list lists them)"},
+        {"sample",
+         Kind::String,
+         defaultSample,
+         0,
+         0,
+         {},
+         "the sample to start (also --sample NAME; --list lists them)"},
         {"hertz", Kind::Float, "60", 5, 240, {}, "steps per simulated second"},
         {"substeps", Kind::Int, "4", 1, 16, {}, "substeps per step (the book's Step(1/60, 8, 3) is 4)"},
         {"sleep", Kind::Bool, "1", 0, 0, {}, "let resting bodies sleep"},

@@ -35,8 +35,8 @@ Body* ToyBoxSample::DropNext(float scale, const ToyMaterial* ball, const ToyMate
     const int32_t index = recipe[static_cast<std::size_t>(m_next)];
     const ToyMaterial* material = NextIsBook() ? book : ball;
     const float x = m_recipe.bodies[static_cast<std::size_t>(index)].position.x;
-    Body* body = Drop(index, Vec2(x, screenHeight + 4.0f), Vec2(0.0f, 0.0f), scale, material ? material->density : -1.0f,
-                      material ? material->restitution : -1.0f);
+    Body* body = Drop(index, Vec2(x, screenHeight + 4.0f), Vec2(0.0f, 0.0f), scale,
+                      material ? material->density : -1.0f, material ? material->restitution : -1.0f);
     m_next = (m_next + 1) % static_cast<int>(recipe.size());
     m_objects.push_back(body);
     return body;

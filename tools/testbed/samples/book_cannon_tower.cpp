@@ -13,7 +13,8 @@ namespace {
 
 class CannonTower : public RecipeSample {
   public:
-    explicit CannonTower(const SampleContext& context) : RecipeSample(context, bench::MakeScene("book_tower", false), false) {
+    explicit CannonTower(const SampleContext& context)
+        : RecipeSample(context, bench::MakeScene("book_tower", false), false) {
         m_spawnLater = false; // the balls come when fired, not at the benchmark's steps
         for (std::size_t i = 0; i < m_recipe.bodies.size(); ++i)
             if (m_recipe.bodies[i].spawnStep > 0) m_balls.push_back(static_cast<int32_t>(i));
@@ -46,7 +47,8 @@ class CannonTower : public RecipeSample {
   private:
     void Fire() {
         if (m_fired >= static_cast<int>(m_balls.size())) return;
-        const bench::BodyDesc& ball = m_recipe.bodies[static_cast<std::size_t>(m_balls[static_cast<std::size_t>(m_fired)])];
+        const bench::BodyDesc& ball =
+            m_recipe.bodies[static_cast<std::size_t>(m_balls[static_cast<std::size_t>(m_fired)])];
         Drop(m_balls[static_cast<std::size_t>(m_fired)], Vec2(ball.position.x, ball.position.y),
              Vec2(ball.velocity.x, ball.velocity.y));
         ++m_fired;

@@ -94,7 +94,7 @@ class Car : public Sample {
 
   private:
     void BuildCar() {
-        const Vec2 points[6] = {Vec2(-1.5f, -0.5f), Vec2(1.5f, -0.5f), Vec2(1.5f, 0.0f),
+        const Vec2 points[6] = {Vec2(-1.5f, -0.5f), Vec2(1.5f, -0.5f),  Vec2(1.5f, 0.0f),
                                 Vec2(0.0f, 0.9f),   Vec2(-1.15f, 0.9f), Vec2(-1.5f, 0.2f)};
         PolygonShape hull;
         hull.Set(points, 6);

@@ -44,7 +44,8 @@ class Restitution : public Sample {
 
     void UpdateInterface() override {
         for (int i = 0; i < 8; ++i)
-            ImGui::Text("e %.2f: %.2f m (e^2 x 10 = %.2f)", static_cast<double>(i) / 7.0, static_cast<double>(m_highest[i]),
+            ImGui::Text("e %.2f: %.2f m (e^2 x 10 = %.2f)", static_cast<double>(i) / 7.0,
+                        static_cast<double>(m_highest[i]),
                         10.0 * (static_cast<double>(i) / 7.0) * (static_cast<double>(i) / 7.0));
     }
 

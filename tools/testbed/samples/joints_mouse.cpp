@@ -34,9 +34,7 @@ class Mouse : public Sample {
         Sample::Step(settings);
     }
 
-    void DrawExtras(SampleDraw& draw) override {
-        draw.DrawPoint(m_joint->GetTarget(), 8.0f, Color(0.9f, 0.4f, 0.2f));
-    }
+    void DrawExtras(SampleDraw& draw) override { draw.DrawPoint(m_joint->GetTarget(), 8.0f, Color(0.9f, 0.4f, 0.2f)); }
 
     void UpdateInterface() override {
         if (ImGui::SliderFloat("Max force", &m_force, 0.0f, 400.0f, "%.0f N")) m_joint->SetMaxForce(m_force);

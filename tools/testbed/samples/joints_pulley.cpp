@@ -30,8 +30,9 @@ class Pulley : public Sample {
 
     void UpdateInterface() override {
         const float a = m_joint->GetCurrentLengthA(), b = m_joint->GetCurrentLengthB();
-        ImGui::Text("A %.2f m + %.1f B %.2f m = %.2f m", static_cast<double>(a), static_cast<double>(m_joint->GetRatio()),
-                    static_cast<double>(b), static_cast<double>(a + m_joint->GetRatio() * b));
+        ImGui::Text("A %.2f m + %.1f B %.2f m = %.2f m", static_cast<double>(a),
+                    static_cast<double>(m_joint->GetRatio()), static_cast<double>(b),
+                    static_cast<double>(a + m_joint->GetRatio() * b));
     }
 
     void Summary(kit::Json& summary) const override {
@@ -45,4 +46,3 @@ class Pulley : public Sample {
 } // namespace
 TUMBLE_SAMPLE("Joints", "Pulley", Pulley)
 } // namespace tumble::testbed
-

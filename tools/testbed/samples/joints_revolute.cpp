@@ -35,7 +35,8 @@ class Revolute : public Sample {
     void UpdateInterface() override {
         if (ImGui::Checkbox("Motor", &m_motor)) m_joint->EnableMotor(m_motor);
         if (ImGui::SliderFloat("Speed rad/s", &m_speed, -10.0f, 10.0f, "%.1f")) m_joint->SetMotorSpeed(m_speed);
-        if (ImGui::SliderFloat("Max torque", &m_torque, 0.0f, 2000.0f, "%.0f N m")) m_joint->SetMaxMotorTorque(m_torque);
+        if (ImGui::SliderFloat("Max torque", &m_torque, 0.0f, 2000.0f, "%.0f N m"))
+            m_joint->SetMaxMotorTorque(m_torque);
         if (ImGui::Checkbox("Limit", &m_limit)) m_joint->EnableLimit(m_limit);
         bool limits = ImGui::SliderFloat("Lower rad", &m_lower, -3.1f, 0.0f, "%.2f");
         limits |= ImGui::SliderFloat("Upper rad", &m_upper, 0.0f, 3.1f, "%.2f");
