@@ -20,7 +20,6 @@ class Distance : public Sample {
             dd.frequencyHz = i == 0 ? 0.0f : m_hertz;
             dd.dampingRatio = i == 0 ? 0.0f : (i == 1 ? m_damping : 0.0f);
             m_joints[i] = static_cast<DistanceJoint*>(m_world->CreateJoint(&dd));
-            m_boxes[i] = box;
         }
         m_camera.centre.Set(0.0f, 11.0f);
         m_camera.zoom = 30.0f;
@@ -42,7 +41,6 @@ class Distance : public Sample {
 
   private:
     DistanceJoint* m_joints[3] = {};
-    Body* m_boxes[3] = {};
     float m_hertz = 1.0f, m_damping = 0.3f, m_length = 7.6f;
 };
 

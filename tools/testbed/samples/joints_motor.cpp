@@ -14,9 +14,9 @@ class Motor : public Sample {
   public:
     explicit Motor(const SampleContext& context) : Sample(context) {
         CreateStaticEdge(Vec2(-40.0f, 0.0f), Vec2(40.0f, 0.0f));
-        m_body = CreateBox(Vec2(0.0f, 8.0f), 2.0f, 0.5f, 2.0f);
+        Body* body = CreateBox(Vec2(0.0f, 8.0f), 2.0f, 0.5f, 2.0f);
         MotorJointDef md;
-        md.Initialize(m_groundBody, m_body);
+        md.Initialize(m_groundBody, body);
         md.maxForce = m_force;
         md.maxTorque = m_torque;
         m_joint = static_cast<MotorJoint*>(m_world->CreateJoint(&md));
@@ -46,7 +46,6 @@ class Motor : public Sample {
 
   private:
     MotorJoint* m_joint = nullptr;
-    Body* m_body = nullptr;
     float m_force = 500.0f, m_torque = 300.0f, m_time = 0.0f;
 };
 

@@ -14,10 +14,10 @@ class Mouse : public Sample {
   public:
     explicit Mouse(const SampleContext& context) : Sample(context) {
         CreateStaticEdge(Vec2(-40.0f, 0.0f), Vec2(40.0f, 0.0f));
-        m_body = CreateBox(Vec2(0.0f, 2.0f), 1.0f, 1.0f, 1.0f);
+        Body* box = CreateBox(Vec2(0.0f, 2.0f), 1.0f, 1.0f, 1.0f);
         MouseJointDef md;
         md.bodyA = m_groundBody;
-        md.bodyB = m_body;
+        md.bodyB = box;
         md.target = Vec2(0.0f, 2.0f);
         md.maxForce = m_force;
         md.frequencyHz = m_hertz;
@@ -44,7 +44,6 @@ class Mouse : public Sample {
 
   private:
     MouseJoint* m_joint = nullptr;
-    Body* m_body = nullptr;
     float m_force = 200.0f, m_hertz = 3.0f, m_damping = 0.7f, m_time = 0.0f;
 };
 

@@ -1,7 +1,10 @@
 // Shapes/Edges with ghost vertices: two floors of 1 m edges, boxes sliding across each at 6 m/s. The upper floor's
 // edges know their neighbours (ghost vertices m_vertex0 and m_vertex3), so a box glides over the joins; the lower
-// floor's edges do not, and a box can catch on an internal corner (the "snag" ghost vertices exist to prevent).
+// floor's edges do not, and a box may catch on an internal corner (the "snag" ghost vertices exist to prevent).
+// The panel shows both boxes' speeds: with Tumble's edge collision neither loses speed on these flat floors.
 #include "sample_registry.h"
+
+#include <imgui.h>
 
 namespace tumble::testbed {
 namespace {
@@ -29,6 +32,9 @@ class GhostEdges : public Sample {
                 fd.friction = 0.0f; // nothing but the joins can slow the boxes
                 ground->CreateFixture(&fd);
             }
+            EdgeShape stop; // a wall at the far end, so that the box stays on its floor
+            stop.Set(Vec2(20.0f, y), Vec2(20.0f, y + 2.0f));
+            ground->CreateFixture(&stop, 0.0f);
             Body* box = CreateBox(Vec2(-18.0f, y + 0.5f), 0.5f, 0.5f, 1.0f, 0.0f);
             box->SetLinearVelocity(Vec2(6.0f, 0.0f));
             m_boxes[floor] = box;
@@ -36,6 +42,11 @@ class GhostEdges : public Sample {
         m_camera.centre.Set(0.0f, 4.0f);
         m_camera.zoom = 20.0f;
         m_text = {"top: edges with ghost vertices; bottom: plain edges. Frictionless, 6 m/s to the right"};
+    }
+
+    void UpdateInterface() override {
+        ImGui::Text("with ghosts: %.2f m/s", static_cast<double>(m_boxes[0]->GetLinearVelocity().x));
+        ImGui::Text("without:     %.2f m/s", static_cast<double>(m_boxes[1]->GetLinearVelocity().x));
     }
 
     void Summary(kit::Json& summary) const override {
