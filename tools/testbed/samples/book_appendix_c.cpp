@@ -42,8 +42,8 @@ class BookDrop : public ToyBoxSample, public ContactListener {
         m_added += added;
         m_removed += removed;
         if (added || removed) {
-            m_log.push_back("step " + std::to_string(StepCount() + 1) + ": +" + std::to_string(added) + " added, " +
-                            std::to_string(persisted) + " persist, " + std::to_string(removed) + " removed");
+            m_log.push_back("step " + std::to_string(StepCount() + 1) + ": " + std::to_string(added) + " new, " +
+                            std::to_string(persisted) + " kept, " + std::to_string(removed) + " gone");
             if (m_log.size() > 14) m_log.erase(m_log.begin());
         }
     }
