@@ -7,6 +7,7 @@
 #include "tumble/math.h"
 #include "tumble/shape.h"
 #include "tumble/sweep.h"
+#include "tumble/user_data.h"
 
 namespace tumble {
 
@@ -25,8 +26,8 @@ enum BodyType { staticBody = 0, kinematicBody = 1, dynamicBody = 2 };
 /// Everything needed to create a body; the defaults make a static body at the origin (the book warns about
 /// forgetting to set type = dynamicBody).
 struct BodyDef {
-    /// Application data.
-    void* userData = nullptr;
+    /// Application data: a pointer (the book) or `userData.pointer` (Box2D 2.4).
+    BodyUserData userData;
     /// The body origin in world coordinates (m). Must be finite.
     Vec2 position;
     /// The body's angle (rad). Must be finite.
@@ -172,7 +173,9 @@ class Body {
     Body* GetNext() { return m_next; }
     const Body* GetNext() const { return m_next; }
 
-    void* GetUserData() const { return m_userData; }
+    /// Application data: the book's `void*` (converts to and from any pointer) or Box2D 2.4's `.pointer`.
+    BodyUserData& GetUserData() { return m_userData; }
+    const BodyUserData& GetUserData() const { return m_userData; }
     void SetUserData(void* data) { m_userData = data; }
     World* GetWorld() { return m_world; }
     const World* GetWorld() const { return m_world; }
@@ -249,7 +252,7 @@ class Body {
     float m_sleepTime = 0.0f;
     float m_minExtent = 0.0f; // the smallest half-size of the fixtures (m), for continuous collision
     float m_maxExtent = 0.0f; // the farthest fixture point from the centre of mass (m)
-    void* m_userData;
+    BodyUserData m_userData;
 };
 
 } // namespace tumble

@@ -1,6 +1,10 @@
 // The distance joint (the book's Section 6.6): keeps two anchor points at a fixed distance, like a massless rod,
-// or, with frequencyHz > 0, like a damped spring of that rest length.
+// or, with a spring (the book's frequencyHz / dampingRatio, or Box2D 2.4's stiffness / damping), like a damped
+// spring of that rest length; Box2D 2.4's minLength / maxLength add stops (a spring with stops, or without a
+// spring a rope that is slack between them).
 #pragma once
+
+#include <cfloat>
 
 #include "tumble/joint.h"
 
@@ -24,10 +28,24 @@ struct DistanceJointDef : public JointDef {
     float frequencyHz = 0.0f;
     /// The spring's damping ratio (1 = critical). Must be finite and >= 0.
     float dampingRatio = 0.0f;
+    /// Box2D 2.4's spring: stiffness (N/m); when > 0 it is used instead of frequencyHz / dampingRatio
+    /// (LinearStiffness converts). Must be finite and >= 0.
+    float stiffness = 0.0f;
+    /// Box2D 2.4's spring damping (N s/m), used with stiffness > 0. Must be finite and >= 0.
+    float damping = 0.0f;
+    /// The shortest length (m) (Box2D 2.4). Must be finite, >= 0 and <= maxLength.
+    float minLength = 0.0f;
+    /// The longest length (m) (Box2D 2.4). Must be >= 0 (FLT_MAX: no upper stop).
+    float maxLength = FLT_MAX;
 };
 
-/// Keeps |pB - pA| = length, rigidly or as a spring. @warning Do not use a zero or tiny length: the direction
-/// between the anchors is then undefined and the joint does nothing.
+/// Keeps |pB - pA| = length, rigidly or as a spring. How it behaves:
+///   * no spring, stops left at [0, FLT_MAX] or equal: a rigid rod of `length` (the book);
+///   * no spring, minLength < maxLength set: free between the stops, a rope that cannot stretch past maxLength nor
+///     shrink below minLength (Box2D 2.4);
+///   * a spring: pulls towards `length`, and cannot pass the stops if set.
+/// @warning Do not use a zero or tiny length: the direction between the anchors is then undefined and the joint
+/// does nothing.
 class DistanceJoint : public Joint {
   public:
     Vec2 GetAnchorA() const override;
@@ -39,8 +57,9 @@ class DistanceJoint : public Joint {
 
     const Vec2& GetLocalAnchorA() const { return m_localAnchorA; }
     const Vec2& GetLocalAnchorB() const { return m_localAnchorB; }
-    /// The rest length (m). SetLength rejects negative or non-finite values.
-    void SetLength(float length);
+    /// Sets the rest length (m), clamped to [linearSlop, huge] as Box2D 2.4 does, and returns the length set. A
+    /// non-finite value is reported and leaves the length unchanged.
+    float SetLength(float length);
     float GetLength() const { return m_length; }
     /// The current distance between the anchors (m).
     float GetCurrentLength() const;
@@ -50,6 +69,22 @@ class DistanceJoint : public Joint {
     /// Spring damping ratio. Rejects negative or non-finite values.
     void SetDampingRatio(float ratio);
     float GetDampingRatio() const { return m_dampingRatio; }
+
+    /// Box2D 2.4's stops. SetMinLength clamps to [linearSlop, maxLength], SetMaxLength to [minLength, huge]; both
+    /// return the value set, switch the stops on and report a non-finite value (then nothing changes).
+    float SetMinLength(float minLength);
+    float GetMinLength() const { return m_minLength; }
+    float SetMaxLength(float maxLength);
+    float GetMaxLength() const { return m_maxLength; }
+    /// Whether the stops act (set in the definition or by SetMinLength / SetMaxLength).
+    bool HasStops() const { return m_hasStops; }
+
+    /// Box2D 2.4's spring (N/m, N s/m); stiffness > 0 takes precedence over the frequency. Reject negative or
+    /// non-finite values.
+    void SetStiffness(float stiffness);
+    float GetStiffness() const { return m_stiffness; }
+    void SetDamping(float damping);
+    float GetDamping() const { return m_damping; }
 
   private:
     friend struct JointSolver;
@@ -61,7 +96,15 @@ class DistanceJoint : public Joint {
     float m_length;
     float m_frequencyHz;
     float m_dampingRatio;
-    float m_impulse = 0.0f; // along the rod, accumulated in the last substep (N s)
+    float m_stiffness;
+    float m_damping;
+    float m_minLength;
+    float m_maxLength;
+    bool m_hasStops;
+    // Accumulated in the last substep, along the rod (N s): the rod or spring, and the two stops (each >= 0).
+    float m_impulse = 0.0f;
+    float m_lowerImpulse = 0.0f;
+    float m_upperImpulse = 0.0f;
 };
 
 } // namespace tumble

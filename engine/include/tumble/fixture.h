@@ -7,6 +7,7 @@
 #include "tumble/aabb.h"
 #include "tumble/math.h"
 #include "tumble/shape.h"
+#include "tumble/user_data.h"
 
 namespace tumble {
 
@@ -28,8 +29,8 @@ struct Filter {
 struct FixtureDef {
     /// The shape, cloned into the fixture; must be set.
     const Shape* shape = nullptr;
-    /// Application data.
-    void* userData = nullptr;
+    /// Application data: a pointer (the book) or `userData.pointer` (Box2D 2.4).
+    FixtureUserData userData;
     /// Coulomb friction coefficient, usually in [0, 1]; must be finite and >= 0.
     float friction = 0.2f;
     /// Elasticity, usually in [0, 1]; must be finite and >= 0.
@@ -75,7 +76,9 @@ class Fixture {
     Fixture* GetNext() { return m_next; }
     const Fixture* GetNext() const { return m_next; }
 
-    void* GetUserData() const { return m_userData; }
+    /// Application data: the book's `void*` (converts to and from any pointer) or Box2D 2.4's `.pointer`.
+    FixtureUserData& GetUserData() { return m_userData; }
+    const FixtureUserData& GetUserData() const { return m_userData; }
     void SetUserData(void* data) { m_userData = data; }
 
     /// True when the world point p lies inside the shape.
@@ -127,7 +130,7 @@ class Fixture {
     int32_t m_proxyCount = 0;
     Filter m_filter;
     bool m_isSensor = false;
-    void* m_userData = nullptr;
+    FixtureUserData m_userData;
 };
 
 } // namespace tumble

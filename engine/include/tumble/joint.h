@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "tumble/math.h"
+#include "tumble/user_data.h"
 
 namespace tumble {
 
@@ -44,8 +45,8 @@ struct JointEdge {
 struct JointDef {
     /// Which joint to create; set by the derived definition.
     JointType type = e_unknownJoint;
-    /// Application data.
-    void* userData = nullptr;
+    /// Application data: a pointer (the book) or `userData.pointer` (Box2D 2.4).
+    JointUserData userData;
     /// The first body; must be set and differ from bodyB.
     Body* bodyA = nullptr;
     /// The second body.
@@ -53,6 +54,15 @@ struct JointDef {
     /// Whether the two bodies still collide with each other.
     bool collideConnected = false;
 };
+
+/// Box2D 2.4's conversion of a spring's natural frequency (Hz) and damping ratio into a linear stiffness (N/m) and
+/// damping (N s/m), for the mass of the two bodies together (m = mA mB / (mA + mB), or the one with mass when the
+/// other has none). A negative or non-finite frequency or ratio is reported and gives 0, 0 (no spring).
+void LinearStiffness(float& stiffness, float& damping, float frequencyHertz, float dampingRatio, const Body* bodyA,
+                     const Body* bodyB);
+/// The same for an angular spring (N m/rad, N m s/rad), from the bodies' rotational inertias about their origins.
+void AngularStiffness(float& stiffness, float& damping, float frequencyHertz, float dampingRatio, const Body* bodyA,
+                      const Body* bodyB);
 
 /// A constraint between two bodies. Created by World::CreateJoint and destroyed by World::DestroyJoint (or with
 /// either body, telling the DestructionListener).
@@ -76,7 +86,9 @@ class Joint {
     /// The next joint in the world's list, or nullptr.
     Joint* GetNext() { return m_next; }
     const Joint* GetNext() const { return m_next; }
-    void* GetUserData() const { return m_userData; }
+    /// Application data: the book's `void*` (converts to and from any pointer) or Box2D 2.4's `.pointer`.
+    JointUserData& GetUserData() { return m_userData; }
+    const JointUserData& GetUserData() const { return m_userData; }
     void SetUserData(void* data) { m_userData = data; }
     /// False when either body is disabled.
     bool IsEnabled() const;
@@ -93,6 +105,8 @@ class Joint {
 
     explicit Joint(const JointDef* def);
     virtual ~Joint() = default;
+    /// Wakes both bodies: for setters, which call it only when they change something (Box2D 2.4).
+    void WakeBodies();
 
     JointType m_type;
     Joint* m_prev = nullptr;
@@ -103,7 +117,7 @@ class Joint {
     Body* m_bodyB;
     bool m_islandFlag = false;
     bool m_collideConnected;
-    void* m_userData;
+    JointUserData m_userData;
     /// Bytes allocated for the joint and its solver data, so that the world can free it without knowing its type.
     int32_t m_allocationSize = 0;
     /// The solver's data for this joint (internal: engine/src/joints/joint_sim.h), in the same block.

@@ -18,6 +18,11 @@ struct MouseJointDef : public JointDef {
     float frequencyHz = 5.0f;
     /// The spring's damping ratio. Must be finite and >= 0.
     float dampingRatio = 0.7f;
+    /// Box2D 2.4's spring stiffness (N/m); when > 0 it is used instead of frequencyHz / dampingRatio
+    /// (LinearStiffness converts). Must be finite and >= 0.
+    float stiffness = 0.0f;
+    /// Box2D 2.4's damping (N s/m), used with stiffness > 0. Must be finite and >= 0.
+    float damping = 0.0f;
 };
 
 /// Drags body B's grabbed point towards the target.
@@ -40,6 +45,12 @@ class MouseJoint : public Joint {
     float GetFrequency() const { return m_frequencyHz; }
     void SetDampingRatio(float ratio);
     float GetDampingRatio() const { return m_dampingRatio; }
+    /// Box2D 2.4's spring (N/m, N s/m) on body B's mass; stiffness > 0 takes precedence over the frequency.
+    /// Reject negative or non-finite values.
+    void SetStiffness(float stiffness);
+    float GetStiffness() const { return m_stiffness; }
+    void SetDamping(float damping);
+    float GetDamping() const { return m_damping; }
     void ShiftOrigin(const Vec2& newOrigin) override;
 
   private:
@@ -50,6 +61,7 @@ class MouseJoint : public Joint {
     Vec2 m_localAnchorB;
     Vec2 m_targetA;
     float m_frequencyHz, m_dampingRatio;
+    float m_stiffness, m_damping;
     float m_maxForce;
     Vec2 m_impulse; // accumulated in the last substep (N s)
 };

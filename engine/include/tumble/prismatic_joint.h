@@ -66,6 +66,7 @@ class PrismaticJoint : public Joint {
     void SetLimits(float lower, float upper);
 
     bool IsMotorEnabled() const { return m_enableMotor; }
+    /// The motor setters wake the bodies only when the value changes (Box2D 2.4).
     void EnableMotor(bool flag);
     /// The motor's target speed (m/s).
     void SetMotorSpeed(float speed);

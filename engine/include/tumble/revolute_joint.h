@@ -62,9 +62,9 @@ class RevoluteJoint : public Joint {
     void SetLimits(float lower, float upper);
 
     bool IsMotorEnabled() const { return m_enableMotor; }
-    /// Turns the motor on or off, waking the bodies.
+    /// Turns the motor on or off; the motor setters wake the bodies only when the value changes (Box2D 2.4).
     void EnableMotor(bool flag);
-    /// The motor's target speed (rad/s), waking the bodies.
+    /// The motor's target speed (rad/s). Rejects non-finite values.
     void SetMotorSpeed(float speed);
     float GetMotorSpeed() const { return m_motorSpeed; }
     /// The largest motor torque (N m); rejects negative or non-finite values.

@@ -8,6 +8,11 @@
 
 namespace tumble {
 
+/// Length units per metre (Box2D 2.4's b2_lengthUnitsPerMeter): Tumble works in metres.
+inline constexpr float lengthUnitsPerMeter = 1.0f;
+/// A length beyond any scene (m) (Box2D 2.4's b2_huge): the upper clamp of distance-joint lengths.
+inline constexpr float huge = 100000.0f * lengthUnitsPerMeter;
+
 // ---- Collision ----
 
 /// The most points in a contact manifold (two for a face against a face).

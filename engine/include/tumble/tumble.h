@@ -4,6 +4,7 @@
 // Common
 #include "tumble/aabb.h"
 #include "tumble/block_allocator.h"
+#include "tumble/box2d_compat.h"
 #include "tumble/draw.h"
 #include "tumble/error.h"
 #include "tumble/growable_stack.h"
@@ -33,6 +34,7 @@
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
 #include "tumble/time_step.h"
+#include "tumble/user_data.h"
 #include "tumble/world.h"
 #include "tumble/world_callbacks.h"
 

@@ -23,6 +23,11 @@ struct WeldJointDef : public JointDef {
     float frequencyHz = 0.0f;
     /// The angular spring's damping ratio. Must be finite and >= 0.
     float dampingRatio = 0.0f;
+    /// Box2D 2.4's angular spring stiffness (N m/rad); when > 0 it is used instead of frequencyHz / dampingRatio
+    /// (AngularStiffness converts). Must be finite and >= 0.
+    float stiffness = 0.0f;
+    /// Box2D 2.4's angular damping (N m s/rad), used with stiffness > 0. Must be finite and >= 0.
+    float damping = 0.0f;
 };
 
 /// Glues two bodies.
@@ -41,6 +46,12 @@ class WeldJoint : public Joint {
     float GetFrequency() const { return m_frequencyHz; }
     void SetDampingRatio(float ratio);
     float GetDampingRatio() const { return m_dampingRatio; }
+    /// Box2D 2.4's angular spring (N m/rad, N m s/rad); stiffness > 0 takes precedence over the frequency.
+    /// Reject negative or non-finite values.
+    void SetStiffness(float stiffness);
+    float GetStiffness() const { return m_stiffness; }
+    void SetDamping(float damping);
+    float GetDamping() const { return m_damping; }
 
   private:
     friend struct JointSolver;
@@ -50,6 +61,7 @@ class WeldJoint : public Joint {
     Vec2 m_localAnchorA, m_localAnchorB;
     float m_referenceAngle;
     float m_frequencyHz, m_dampingRatio;
+    float m_stiffness, m_damping;
     Vec3 m_impulse; // point (x, y: N s) and angle (z: N m s), accumulated in the last substep
 };
 

@@ -32,6 +32,17 @@ struct WheelJointDef : public JointDef {
     float frequencyHz = 2.0f;
     /// The suspension's damping ratio. Must be finite and >= 0.
     float dampingRatio = 0.7f;
+    /// Box2D 2.4's suspension spring (N/m); when > 0 it is used instead of frequencyHz / dampingRatio
+    /// (LinearStiffness converts). Must be finite and >= 0.
+    float stiffness = 0.0f;
+    /// Box2D 2.4's suspension damping (N s/m), used with stiffness > 0. Must be finite and >= 0.
+    float damping = 0.0f;
+    /// Whether the suspension's translation is kept in [lowerTranslation, upperTranslation] (Box2D 2.4).
+    bool enableLimit = false;
+    /// The lowest translation along the axis (m); must be <= upperTranslation.
+    float lowerTranslation = 0.0f;
+    /// The highest translation along the axis (m).
+    float upperTranslation = 0.0f;
 };
 
 /// A wheel on a suspension.
@@ -54,6 +65,9 @@ class WheelJoint : public Joint {
     float GetJointSpeed() const;
 
     bool IsMotorEnabled() const { return m_enableMotor; }
+    /// The motor setters wake the bodies only when the value changes (Box2D 2.4), so that a game may set them
+    /// every step and still let the car sleep. SetMotorSpeed rejects non-finite values, SetMaxMotorTorque
+    /// negative or non-finite ones.
     void EnableMotor(bool flag);
     void SetMotorSpeed(float speed);
     float GetMotorSpeed() const { return m_motorSpeed; }
@@ -66,6 +80,20 @@ class WheelJoint : public Joint {
     float GetSpringFrequencyHz() const { return m_frequencyHz; }
     void SetSpringDampingRatio(float ratio);
     float GetSpringDampingRatio() const { return m_dampingRatio; }
+    /// Box2D 2.4's suspension spring (N/m, N s/m); stiffness > 0 takes precedence over the frequency. Reject
+    /// negative or non-finite values.
+    void SetStiffness(float stiffness);
+    float GetStiffness() const { return m_stiffness; }
+    void SetDamping(float damping);
+    float GetDamping() const { return m_damping; }
+
+    /// The suspension's travel limits (Box2D 2.4). EnableLimit and SetLimits wake the bodies when they change
+    /// something; SetLimits rejects lower > upper or non-finite values.
+    bool IsLimitEnabled() const { return m_enableLimit; }
+    void EnableLimit(bool flag);
+    float GetLowerLimit() const { return m_lowerTranslation; }
+    float GetUpperLimit() const { return m_upperTranslation; }
+    void SetLimits(float lower, float upper);
 
   private:
     friend struct JointSolver;
@@ -78,10 +106,15 @@ class WheelJoint : public Joint {
     float m_impulse = 0.0f;       // line constraint (N s)
     float m_motorImpulse = 0.0f;  // (N m s)
     float m_springImpulse = 0.0f; // (N s)
+    float m_lowerImpulse = 0.0f;  // lower travel limit, >= 0 (N s)
+    float m_upperImpulse = 0.0f;  // upper travel limit, >= 0 (N s)
     float m_maxMotorTorque;
     float m_motorSpeed;
     float m_frequencyHz, m_dampingRatio;
+    float m_stiffness, m_damping;
+    float m_lowerTranslation, m_upperTranslation;
     bool m_enableMotor;
+    bool m_enableLimit;
 };
 
 } // namespace tumble

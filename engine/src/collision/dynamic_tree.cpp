@@ -203,8 +203,8 @@ bool DynamicTree::MoveProxy(int32_t proxyId, const AABB& aabb, const Vec2& displ
         // Still inside: keep it, unless the old fat box is much larger than a fresh one would be (it was
         // stretched by a fast move that has stopped), which would make it report needless pairs.
         const float r = 4.0f * aabbExtension;
-        const AABB huge{fat.lowerBound - Vec2(r, r), fat.upperBound + Vec2(r, r)};
-        if (huge.Contains(treeAABB)) return false;
+        const AABB generous{fat.lowerBound - Vec2(r, r), fat.upperBound + Vec2(r, r)};
+        if (generous.Contains(treeAABB)) return false;
     }
 
     RemoveLeaf(proxyId);

@@ -10,6 +10,11 @@ Joint::Joint(const JointDef* def)
     : m_type(def->type), m_bodyA(def->bodyA), m_bodyB(def->bodyB), m_collideConnected(def->collideConnected),
       m_userData(def->userData) {}
 
+void Joint::WakeBodies() {
+    m_bodyA->SetAwake(true);
+    m_bodyB->SetAwake(true);
+}
+
 bool Joint::IsEnabled() const {
     return m_bodyA->IsEnabled() && m_bodyB->IsEnabled();
 }

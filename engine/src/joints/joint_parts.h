@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cfloat>
+#include <cmath>
 
 #include "../solver/body_state.h"
 #include "../solver/step_context.h"
@@ -123,6 +124,22 @@ inline Mat33 PointAngleMass(const BodyPair& p, const Vec2& rA, const Vec2& rB) {
 /// 1 / k, or 0 when k is 0 (a row with no mobility, e.g. between two static bodies).
 inline float SafeInverse(float k) {
     return k > 0.0f ? 1.0f / k : 0.0f;
+}
+
+/// A spring given by stiffness k (N/m or N m/rad) and damping c (N s/m or N m s/rad), Box2D 2.4's form, on a row
+/// of effective mass m (kg or kg m^2), as the soft step's frequency and ratio: omega = sqrt(k / m),
+/// zeta = c / (2 m omega). Rigid (the zero softness) without stiffness or mass.
+inline Softness StiffnessSoftness(float k, float c, float m, float h) {
+    if (k <= 0.0f || m <= 0.0f) return Softness{};
+    const float omega = std::sqrt(k / m);
+    return MakeSoft(omega / (2.0f * pi), c / (2.0f * m * omega), h);
+}
+/// A joint's spring: Box2D 2.4's stiffness / damping when stiffness > 0, else the book's frequencyHz /
+/// dampingRatio (0 Hz: no spring).
+inline Softness JointSpring(float stiffness, float damping, float frequencyHz, float dampingRatio, float mass,
+                            float h) {
+    if (stiffness > 0.0f) return StiffnessSoftness(stiffness, damping, mass, h);
+    return MakeSoft(frequencyHz, dampingRatio, h);
 }
 
 /// How one row is solved in this pass (see the top of this file).

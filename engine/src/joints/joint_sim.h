@@ -28,6 +28,8 @@ struct JointSim {
 struct DistanceSim : JointSim {
     float axialMass = 0.0f; ///< 1 / K along the rod at the step start (kg)
     Softness spring;        ///< the user's spring; rigid rows use StepContext::jointSoftness
+    bool hasSpring = false; ///< frequencyHz > 0 or stiffness > 0
+    bool hasStops = false;  ///< minLength < maxLength, set by the user
 };
 
 struct RevoluteSim : JointSim {
@@ -67,7 +69,9 @@ struct WheelSim : JointSim {
     Vec2 axisA;             ///< the suspension axis in world orientation at the step start
     float axialMass = 0.0f; ///< 1 / K along the axis (kg)
     float motorMass = 0.0f; ///< 1 / (iA + iB) (kg m^2)
-    Softness spring;        ///< the suspension's frequencyHz / dampingRatio
+    Softness spring;        ///< the suspension's frequencyHz / dampingRatio (or stiffness / damping)
+    bool hasSpring = false; ///< frequencyHz > 0 or stiffness > 0
+    bool axleHeld = true;   ///< the axial row acts: a spring, or rigid when there are no limits either
 };
 
 struct WeldSim : JointSim {

@@ -23,7 +23,9 @@ using namespace joints;
 bool MouseJoint::IsValidDef(const MouseJointDef* def) {
     if (!(CheckFinite(createCall, "mouse joint target", def->target) &&
           CheckNonNegative(createCall, "mouse joint maxForce", def->maxForce) &&
-          CheckNonNegative(createCall, "mouse joint dampingRatio", def->dampingRatio)))
+          CheckNonNegative(createCall, "mouse joint dampingRatio", def->dampingRatio) &&
+          CheckNonNegative(createCall, "mouse joint stiffness", def->stiffness) &&
+          CheckNonNegative(createCall, "mouse joint damping", def->damping)))
         return false;
     if (!(IsValid(def->frequencyHz) && def->frequencyHz > 0.0f)) {
         TUMBLE_ERROR(createCall, "mouse joint frequencyHz %g must be finite and > 0; no joint created",
@@ -35,7 +37,8 @@ bool MouseJoint::IsValidDef(const MouseJointDef* def) {
 
 MouseJoint::MouseJoint(const MouseJointDef* def)
     : Joint(def), m_localAnchorB(m_bodyB->GetLocalPoint(def->target)), m_targetA(def->target),
-      m_frequencyHz(def->frequencyHz), m_dampingRatio(def->dampingRatio), m_maxForce(def->maxForce) {}
+      m_frequencyHz(def->frequencyHz), m_dampingRatio(def->dampingRatio), m_stiffness(def->stiffness),
+      m_damping(def->damping), m_maxForce(def->maxForce) {}
 
 Vec2 MouseJoint::GetAnchorA() const {
     return m_targetA;
@@ -69,6 +72,14 @@ void MouseJoint::SetFrequency(float hz) {
     }
     m_frequencyHz = hz;
 }
+void MouseJoint::SetStiffness(float stiffness) {
+    if (!CheckNonNegative("MouseJoint::SetStiffness", "stiffness", stiffness)) return;
+    m_stiffness = stiffness;
+}
+void MouseJoint::SetDamping(float damping) {
+    if (!CheckNonNegative("MouseJoint::SetDamping", "damping", damping)) return;
+    m_damping = damping;
+}
 void MouseJoint::SetDampingRatio(float ratio) {
     if (!CheckNonNegative("MouseJoint::SetDampingRatio", "dampingRatio", ratio)) return;
     m_dampingRatio = ratio;
@@ -83,7 +94,9 @@ void JointSolver::Prepare(MouseJoint* j, StepContext* context) {
     const SolverBodyRef b = GetSolverBodyRef(j->m_bodyB);
     PrepareBase(s, a, b, Vec2(), j->m_localAnchorB);
     s->targetToB = b.center - j->m_targetA;
-    s->spring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    // Box2D 2.4's stiffness acts on body B's mass.
+    s->spring = JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, SafeInverse(s->mB),
+                            context->h);
     s->angularDamping = std::pow(0.98f, 1.0f / float(context->subStepCount));
     j->m_impulse *= WarmStartScale(s, context);
 }

@@ -116,21 +116,21 @@ void PrismaticJoint::SetLimits(float lower, float upper) {
         m_upperImpulse = 0.0f;
     }
 }
+// The motor setters wake the bodies only when the value changes (Box2D 2.4).
 void PrismaticJoint::EnableMotor(bool flag) {
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (flag == m_enableMotor) return;
+    WakeBodies();
     m_enableMotor = flag;
 }
 void PrismaticJoint::SetMotorSpeed(float speed) {
-    if (!CheckFinite("PrismaticJoint::SetMotorSpeed", "motorSpeed", speed)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckFinite("PrismaticJoint::SetMotorSpeed", "motorSpeed", speed) || speed == m_motorSpeed) return;
+    WakeBodies();
     m_motorSpeed = speed;
 }
 void PrismaticJoint::SetMaxMotorForce(float force) {
-    if (!CheckNonNegative("PrismaticJoint::SetMaxMotorForce", "maxMotorForce", force)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckNonNegative("PrismaticJoint::SetMaxMotorForce", "maxMotorForce", force) || force == m_maxMotorForce)
+        return;
+    WakeBodies();
     m_maxMotorForce = force;
 }
 

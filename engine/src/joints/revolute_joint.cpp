@@ -96,21 +96,22 @@ void RevoluteJoint::SetLimits(float lower, float upper) {
         m_upperAngle = upper;
     }
 }
+// The motor setters wake the bodies only when the value changes (Box2D 2.4), so that a game setting the motor
+// every step still lets the bodies sleep.
 void RevoluteJoint::EnableMotor(bool flag) {
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (flag == m_enableMotor) return;
+    WakeBodies();
     m_enableMotor = flag;
 }
 void RevoluteJoint::SetMotorSpeed(float speed) {
-    if (!CheckFinite("RevoluteJoint::SetMotorSpeed", "motorSpeed", speed)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckFinite("RevoluteJoint::SetMotorSpeed", "motorSpeed", speed) || speed == m_motorSpeed) return;
+    WakeBodies();
     m_motorSpeed = speed;
 }
 void RevoluteJoint::SetMaxMotorTorque(float torque) {
-    if (!CheckNonNegative("RevoluteJoint::SetMaxMotorTorque", "maxMotorTorque", torque)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckNonNegative("RevoluteJoint::SetMaxMotorTorque", "maxMotorTorque", torque) || torque == m_maxMotorTorque)
+        return;
+    WakeBodies();
     m_maxMotorTorque = torque;
 }
 

@@ -7,7 +7,8 @@
 // Rigid: the three rows solved together as one rigid block (the joint softness with bias, rigid when relaxing):
 // impulse = -massScale K^-1 (Cdot + biasRate C) - impulseScale accumulated; when both bodies have fixed rotation
 // the angle row is empty and the 2x2 point block is used. Soft (frequencyHz > 0): the angle row is a spring of
-// the user's frequency and damping ratio on the effective mass 1 / (iA + iB), solved before the point rows.
+// the user's frequency and damping ratio (or Box2D 2.4's stiffness / damping) on the effective mass 1 / (iA + iB),
+// solved before the point rows.
 #include "tumble/weld_joint.h"
 
 #include "joint_access.h"
@@ -32,12 +33,15 @@ bool WeldJoint::IsValidDef(const WeldJointDef* def) {
            CheckFinite(createCall, "weld joint localAnchorB", def->localAnchorB) &&
            CheckFinite(createCall, "weld joint referenceAngle", def->referenceAngle) &&
            CheckNonNegative(createCall, "weld joint frequencyHz", def->frequencyHz) &&
-           CheckNonNegative(createCall, "weld joint dampingRatio", def->dampingRatio);
+           CheckNonNegative(createCall, "weld joint dampingRatio", def->dampingRatio) &&
+           CheckNonNegative(createCall, "weld joint stiffness", def->stiffness) &&
+           CheckNonNegative(createCall, "weld joint damping", def->damping);
 }
 
 WeldJoint::WeldJoint(const WeldJointDef* def)
     : Joint(def), m_localAnchorA(def->localAnchorA), m_localAnchorB(def->localAnchorB),
-      m_referenceAngle(def->referenceAngle), m_frequencyHz(def->frequencyHz), m_dampingRatio(def->dampingRatio) {}
+      m_referenceAngle(def->referenceAngle), m_frequencyHz(def->frequencyHz), m_dampingRatio(def->dampingRatio),
+      m_stiffness(def->stiffness), m_damping(def->damping) {}
 
 Vec2 WeldJoint::GetAnchorA() const {
     return m_bodyA->GetWorldPoint(m_localAnchorA);
@@ -56,6 +60,14 @@ void WeldJoint::SetFrequency(float hz) {
     if (!CheckNonNegative("WeldJoint::SetFrequency", "frequencyHz", hz)) return;
     m_frequencyHz = hz;
 }
+void WeldJoint::SetStiffness(float stiffness) {
+    if (!CheckNonNegative("WeldJoint::SetStiffness", "stiffness", stiffness)) return;
+    m_stiffness = stiffness;
+}
+void WeldJoint::SetDamping(float damping) {
+    if (!CheckNonNegative("WeldJoint::SetDamping", "damping", damping)) return;
+    m_damping = damping;
+}
 void WeldJoint::SetDampingRatio(float ratio) {
     if (!CheckNonNegative("WeldJoint::SetDampingRatio", "dampingRatio", ratio)) return;
     m_dampingRatio = ratio;
@@ -68,7 +80,8 @@ void JointSolver::Prepare(WeldJoint* j, StepContext* context) {
     PrepareBase(s, a, b, j->m_localAnchorA, j->m_localAnchorB);
     s->deltaAngle = b.angle - a.angle - j->m_referenceAngle;
     s->axialMass = SafeInverse(s->iA + s->iB);
-    s->angularSpring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    s->angularSpring =
+        JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
     j->m_impulse *= WarmStartScale(s, context);
 }
 
@@ -82,7 +95,7 @@ void JointSolver::Solve(WeldJoint* j, StepContext* context, bool useBias) {
     const WeldSim& s = *Sim<WeldSim>(j);
     const BodyPair p(context, s);
     const float angle = s.deltaAngle + p.DeltaAngle();
-    const bool rigidAngle = j->m_frequencyHz <= 0.0f && s.axialMass > 0.0f;
+    const bool rigidAngle = j->m_frequencyHz <= 0.0f && j->m_stiffness <= 0.0f && s.axialMass > 0.0f;
     if (!rigidAngle && s.axialMass > 0.0f) {
         const float impulse =
             RowImpulse(s.axialMass, p.B->w - p.A->w, SpringRow(angle, s.angularSpring), j->m_impulse.z);

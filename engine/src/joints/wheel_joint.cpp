@@ -10,8 +10,12 @@
 // softness (frequencyHz, dampingRatio) in both passes. frequencyHz = 0 makes this row rigid (the joint softness
 // with bias, rigid when relaxing), so that frequency 0 means rigid for every soft joint; Box2D 2.2 instead drops
 // the row and leaves the axle free.
+// Box2D 2.4's stiffness k / damping c replace the frequency when k > 0 (omega = sqrt(k K), zeta = c K / (2 omega)).
+// With the travel limits on (Box2D 2.4) and no spring, the axle is free between them rather than held.
+// Limit part (axis part along ax, one-sided): C = ax . d - lower >= 0 and C = upper - ax . d >= 0, speculative
+// until reached (joint_parts.h's LimitRow).
 // Motor part (angle part): Cdot = wB - wA - motorSpeed, K = iA + iB, accumulated impulse within
-// +/- h maxMotorTorque. Order: spring, motor, line.
+// +/- h maxMotorTorque. Order: spring, limits, motor, line.
 #include "tumble/wheel_joint.h"
 
 #include "joint_access.h"
@@ -38,13 +42,18 @@ bool WheelJoint::IsValidDef(const WheelJointDef* def) {
            CheckFinite(createCall, "wheel joint motorSpeed", def->motorSpeed) &&
            CheckNonNegative(createCall, "wheel joint maxMotorTorque", def->maxMotorTorque) &&
            CheckNonNegative(createCall, "wheel joint frequencyHz", def->frequencyHz) &&
-           CheckNonNegative(createCall, "wheel joint dampingRatio", def->dampingRatio);
+           CheckNonNegative(createCall, "wheel joint dampingRatio", def->dampingRatio) &&
+           CheckNonNegative(createCall, "wheel joint stiffness", def->stiffness) &&
+           CheckNonNegative(createCall, "wheel joint damping", def->damping) &&
+           CheckRange(createCall, "wheel joint translation limits", def->lowerTranslation, def->upperTranslation);
 }
 
 WheelJoint::WheelJoint(const WheelJointDef* def)
     : Joint(def), m_localAnchorA(def->localAnchorA), m_localAnchorB(def->localAnchorB), m_localXAxisA(def->localAxisA),
       m_maxMotorTorque(def->maxMotorTorque), m_motorSpeed(def->motorSpeed), m_frequencyHz(def->frequencyHz),
-      m_dampingRatio(def->dampingRatio), m_enableMotor(def->enableMotor) {
+      m_dampingRatio(def->dampingRatio), m_stiffness(def->stiffness), m_damping(def->damping),
+      m_lowerTranslation(def->lowerTranslation), m_upperTranslation(def->upperTranslation),
+      m_enableMotor(def->enableMotor), m_enableLimit(def->enableLimit) {
     m_localXAxisA.Normalize();
     m_localYAxisA = Cross(1.0f, m_localXAxisA);
 }
@@ -59,7 +68,8 @@ Vec2 WheelJoint::GetAnchorB() const {
 Vec2 WheelJoint::GetReactionForce(float inv_dt) const {
     const Vec2 ax = m_bodyA->GetWorldVector(m_localXAxisA);
     const Vec2 ay = m_bodyA->GetWorldVector(m_localYAxisA);
-    return (inv_dt * float(m_sim->subStepCount)) * (m_impulse * ay + m_springImpulse * ax);
+    const float axial = m_springImpulse + m_lowerImpulse - m_upperImpulse;
+    return (inv_dt * float(m_sim->subStepCount)) * (m_impulse * ay + axial * ax);
 }
 float WheelJoint::GetReactionTorque(float inv_dt) const {
     return inv_dt * float(m_sim->subStepCount) * m_motorImpulse;
@@ -75,21 +85,44 @@ float WheelJoint::GetJointSpeed() const {
 }
 
 void WheelJoint::EnableMotor(bool flag) {
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (flag == m_enableMotor) return;
+    WakeBodies();
     m_enableMotor = flag;
 }
 void WheelJoint::SetMotorSpeed(float speed) {
-    if (!CheckFinite("WheelJoint::SetMotorSpeed", "motorSpeed", speed)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckFinite("WheelJoint::SetMotorSpeed", "motorSpeed", speed) || speed == m_motorSpeed) return;
+    WakeBodies();
     m_motorSpeed = speed;
 }
 void WheelJoint::SetMaxMotorTorque(float torque) {
-    if (!CheckNonNegative("WheelJoint::SetMaxMotorTorque", "maxMotorTorque", torque)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckNonNegative("WheelJoint::SetMaxMotorTorque", "maxMotorTorque", torque) || torque == m_maxMotorTorque)
+        return;
+    WakeBodies();
     m_maxMotorTorque = torque;
+}
+void WheelJoint::SetStiffness(float stiffness) {
+    if (!CheckNonNegative("WheelJoint::SetStiffness", "stiffness", stiffness)) return;
+    m_stiffness = stiffness;
+}
+void WheelJoint::SetDamping(float damping) {
+    if (!CheckNonNegative("WheelJoint::SetDamping", "damping", damping)) return;
+    m_damping = damping;
+}
+void WheelJoint::EnableLimit(bool flag) {
+    if (flag == m_enableLimit) return;
+    WakeBodies();
+    m_enableLimit = flag;
+    m_lowerImpulse = 0.0f;
+    m_upperImpulse = 0.0f;
+}
+void WheelJoint::SetLimits(float lower, float upper) {
+    if (!CheckRange("WheelJoint::SetLimits", "translation limits", lower, upper)) return;
+    if (lower == m_lowerTranslation && upper == m_upperTranslation) return;
+    WakeBodies();
+    m_lowerTranslation = lower;
+    m_upperTranslation = upper;
+    m_lowerImpulse = 0.0f;
+    m_upperImpulse = 0.0f;
 }
 void WheelJoint::SetSpringFrequencyHz(float hz) {
     if (!CheckNonNegative("WheelJoint::SetSpringFrequencyHz", "frequencyHz", hz)) return;
@@ -111,12 +144,22 @@ void JointSolver::Prepare(WheelJoint* j, StepContext* context) {
     const float a2 = Cross(s->frameB, s->axisA);
     s->axialMass = SafeInverse(s->mA + s->mB + s->iA * a1 * a1 + s->iB * a2 * a2);
     s->motorMass = SafeInverse(s->iA + s->iB);
-    s->spring = MakeSoft(j->m_frequencyHz, j->m_dampingRatio, context->h);
+    s->spring = JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
+    s->hasSpring = j->m_stiffness > 0.0f || j->m_frequencyHz > 0.0f;
+    // Without a spring the limits leave the axle free between them; without either it is held rigid.
+    s->axleHeld = s->hasSpring || !j->m_enableLimit;
+    if (!s->axleHeld) j->m_springImpulse = 0.0f;
     if (!j->m_enableMotor) j->m_motorImpulse = 0.0f;
+    if (!j->m_enableLimit) {
+        j->m_lowerImpulse = 0.0f;
+        j->m_upperImpulse = 0.0f;
+    }
     const float scale = WarmStartScale(s, context);
     j->m_impulse *= scale;
     j->m_springImpulse *= scale;
     j->m_motorImpulse *= scale;
+    j->m_lowerImpulse *= scale;
+    j->m_upperImpulse *= scale;
 }
 
 void JointSolver::WarmStart(WheelJoint* j, StepContext* context) {
@@ -126,7 +169,7 @@ void JointSolver::WarmStart(WheelJoint* j, StepContext* context) {
     const Vec2 rB = p.AnchorB(s);
     const Vec2 d = p.Separation(s, rA, rB);
     const Vec2 ax = Mul(p.A->dq, s.axisA);
-    AxisFixedInA(ax, d, rA, rB).Apply(p, j->m_springImpulse);
+    AxisFixedInA(ax, d, rA, rB).Apply(p, j->m_springImpulse + j->m_lowerImpulse - j->m_upperImpulse);
     AxisFixedInA(Cross(1.0f, ax), d, rA, rB).Apply(p, j->m_impulse);
     p.ApplyAngular(j->m_motorImpulse);
 }
@@ -138,14 +181,28 @@ void JointSolver::Solve(WheelJoint* j, StepContext* context, bool useBias) {
     const Vec2 rB = p.AnchorB(s);
     const Vec2 d = p.Separation(s, rA, rB);
     const Vec2 ax = Mul(p.A->dq, s.axisA);
-    {
-        const AxisRow spring = AxisFixedInA(ax, d, rA, rB);
-        const float C = Dot(ax, d);
+    const AxisRow axial = AxisFixedInA(ax, d, rA, rB);
+    const float translation = Dot(ax, d);
+    if (s.axleHeld) {
         const RowScales r =
-            j->m_frequencyHz > 0.0f ? SpringRow(C, s.spring) : RigidRow(C, context->jointSoftness, useBias);
-        const float impulse = RowImpulse(s.axialMass, spring.Velocity(p), r, j->m_springImpulse);
+            s.hasSpring ? SpringRow(translation, s.spring) : RigidRow(translation, context->jointSoftness, useBias);
+        const float impulse = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_springImpulse);
         j->m_springImpulse += impulse;
-        spring.Apply(p, impulse);
+        axial.Apply(p, impulse);
+    }
+    if (j->m_enableLimit) {
+        {
+            const RowScales r =
+                LimitRow(translation - j->m_lowerTranslation, context->jointSoftness, useBias, context->inv_h);
+            const float lower = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_lowerImpulse);
+            axial.Apply(p, ClampPositive(&j->m_lowerImpulse, lower));
+        }
+        {
+            const RowScales r =
+                LimitRow(j->m_upperTranslation - translation, context->jointSoftness, useBias, context->inv_h);
+            const float upper = RowImpulse(s.axialMass, -axial.Velocity(p), r, j->m_upperImpulse);
+            axial.Apply(p, -ClampPositive(&j->m_upperImpulse, upper));
+        }
     }
     if (j->m_enableMotor) {
         const float Cdot = p.B->w - p.A->w - j->m_motorSpeed;
