@@ -149,7 +149,8 @@ class Body {
     bool IsSleepingAllowed() const { return (m_flags & e_autoSleepFlag) != 0; }
     /// Waking resets the sleep timer; putting to sleep also zeroes the velocities and forces.
     void SetAwake(bool flag);
-    bool IsAwake() const { return (m_flags & e_awakeFlag) != 0; }
+    /// Static bodies are never awake.
+    bool IsAwake() const { return m_type != staticBody && (m_flags & e_awakeFlag) != 0; }
     /// Disabling removes the body from collision and the solver (its contacts are destroyed); enabling puts it
     /// back. Refused during World::Step callbacks.
     void SetEnabled(bool flag);

@@ -28,15 +28,21 @@ class ChainShape : public Shape {
     bool CreateLoop(const Vec2* vertices, int32_t count);
 
     /// Makes an open chain through count >= 2 vertices (m); the same failures as CreateLoop (the first and
-    /// last are not consecutive). Ghost vertices at the ends are set by SetPrevVertex / SetNextVertex.
+    /// last are not consecutive). Ghost vertices at the ends are set by SetPrevVertex / SetNextVertex. Two-sided
+    /// (the book's chain).
     bool CreateChain(const Vec2* vertices, int32_t count);
+    /// Box2D 2.4's chain: one-sided (each edge collides on its right side, so a chain wound clockwise is solid
+    /// from above), with the ghost vertices before the first and after the last point given. Fails as
+    /// CreateChain does, or for non-finite ghost vertices.
+    bool CreateChain(const Vec2* vertices, int32_t count, const Vec2& prevVertex, const Vec2& nextVertex);
 
     /// A ghost vertex before the first one, to connect this chain to other geometry without ghost collisions.
     void SetPrevVertex(const Vec2& prevVertex);
     /// A ghost vertex after the last one.
     void SetNextVertex(const Vec2& nextVertex);
 
-    /// Child edge index (0 .. GetChildCount() - 1) with its neighbours as ghost vertices.
+    /// Child edge index (0 .. GetChildCount() - 1) with its neighbours as ghost vertices, one-sided when the
+    /// chain is.
     void GetChildEdge(EdgeShape* edge, int32_t index) const;
 
     Shape* Clone(BlockAllocator* allocator) const override;
@@ -55,6 +61,9 @@ class ChainShape : public Shape {
     Vec2 m_nextVertex;            ///< ghost after the last vertex (m)
     bool m_hasPrevVertex = false; ///< whether m_prevVertex is set
     bool m_hasNextVertex = false; ///< whether m_nextVertex is set
+    /// Whether the child edges are one-sided (Box2D 2.4's chains and loops are; the book's are not). Set by the
+    /// four-argument CreateChain; set it by hand after CreateLoop for a 2.4 one-sided loop.
+    bool m_oneSided = false;
 
   private:
     bool Create(const char* call, const Vec2* vertices, int32_t count, bool loop);

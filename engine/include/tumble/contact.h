@@ -23,6 +23,10 @@ inline float MixFriction(float friction1, float friction2) {
 inline float MixRestitution(float restitution1, float restitution2) {
     return restitution1 > restitution2 ? restitution1 : restitution2;
 }
+/// Restitution threshold mixing (Box2D 2.4): the lower one, so that either fixture can ask for bounces at low speed.
+inline float MixRestitutionThreshold(float threshold1, float threshold2) {
+    return threshold1 < threshold2 ? threshold1 : threshold2;
+}
 
 /// A link in a body's contact list: one contact and the body on its other side.
 struct ContactEdge {
@@ -72,6 +76,10 @@ class Contact {
     void SetRestitution(float restitution) { m_restitution = restitution; }
     float GetRestitution() const { return m_restitution; }
     void ResetRestitution();
+    /// Overrides the mixed restitution threshold (m/s).
+    void SetRestitutionThreshold(float threshold) { m_restitutionThreshold = threshold; }
+    float GetRestitutionThreshold() const { return m_restitutionThreshold; }
+    void ResetRestitutionThreshold();
     /// A surface speed along the tangent (m/s), for conveyor belts.
     void SetTangentSpeed(float speed) { m_tangentSpeed = speed; }
     float GetTangentSpeed() const { return m_tangentSpeed; }
@@ -139,6 +147,7 @@ class Contact {
     int32_t m_toiCandidate = -1; // index in the step's time-of-impact candidates, -1 when it can have no event
     float m_friction = 0.0f;
     float m_restitution = 0.0f;
+    float m_restitutionThreshold = 0.0f;
     float m_tangentSpeed = 0.0f;
 };
 

@@ -6,6 +6,7 @@
 
 #include "tumble/aabb.h"
 #include "tumble/math.h"
+#include "tumble/settings.h"
 #include "tumble/shape.h"
 #include "tumble/user_data.h"
 
@@ -35,6 +36,9 @@ struct FixtureDef {
     float friction = 0.2f;
     /// Elasticity, usually in [0, 1]; must be finite and >= 0.
     float restitution = 0.0f;
+    /// Approach speed (m/s) below which a collision does not bounce (Box2D 2.4); a contact uses the lower of its
+    /// two fixtures' thresholds. Must be finite and >= 0.
+    float restitutionThreshold = velocityThreshold;
     /// Density (kg/m^2), for the body's mass; must be finite and >= 0.
     float density = 0.0f;
     /// A sensor detects overlaps (BeginContact / EndContact) but never produces a collision response.
@@ -98,6 +102,10 @@ class Fixture {
     float GetRestitution() const { return m_restitution; }
     /// Sets restitution; existing contacts keep their mixed value until they are re-created or reset.
     void SetRestitution(float restitution);
+    float GetRestitutionThreshold() const { return m_restitutionThreshold; }
+    /// Sets the restitution threshold (m/s); existing contacts keep their mixed value until they are re-created or
+    /// reset. A negative or non-finite value is rejected with an error.
+    void SetRestitutionThreshold(float threshold);
 
     /// The fat AABB of one child in the broad-phase (m), as of the last step.
     const AABB& GetAABB(int32_t childIndex) const { return m_proxies[childIndex].aabb; }
@@ -126,6 +134,7 @@ class Fixture {
     Shape* m_shape = nullptr;
     float m_friction = 0.2f;
     float m_restitution = 0.0f;
+    float m_restitutionThreshold = velocityThreshold;
     FixtureProxy* m_proxies = nullptr;
     int32_t m_proxyCount = 0;
     Filter m_filter;

@@ -103,7 +103,9 @@ class World {
     /// The softness of rigid joint rows: stiffness (Hz, default 60) and damping ratio (default 2). Joints with a
     /// spring (frequencyHz > 0) use their own.
     void SetJointTuning(float hertz, float dampingRatio);
-    /// Approach speed below which collisions do not bounce (m/s, default 1). Must be finite and >= 0.
+    /// Approach speed below which collisions do not bounce (m/s, default 1): sets the threshold of every fixture in
+    /// the world and of their contacts (Box2D 2.2's b2_velocityThreshold as a setting). Fixtures created later take
+    /// FixtureDef::restitutionThreshold. Must be finite and >= 0.
     void SetRestitutionThreshold(float speed);
     float GetRestitutionThreshold() const { return m_restitutionThreshold; }
     /// Diagnostics: solve contacts with the portable lane code instead of the SSE2 / AVX2 intrinsics. The same

@@ -19,6 +19,7 @@ void ChainShape::Clear() {
     m_count = 0;
     m_hasPrevVertex = false;
     m_hasNextVertex = false;
+    m_oneSided = false;
 }
 
 bool ChainShape::Create(const char* call, const Vec2* vertices, int32_t count, bool loop) {
@@ -82,6 +83,22 @@ bool ChainShape::CreateChain(const Vec2* vertices, int32_t count) {
     return Create("ChainShape::CreateChain", vertices, count, false);
 }
 
+bool ChainShape::CreateChain(const Vec2* vertices, int32_t count, const Vec2& prevVertex, const Vec2& nextVertex) {
+    if (!prevVertex.IsValid() || !nextVertex.IsValid()) {
+        TUMBLE_ERROR("ChainShape::CreateChain", "non-finite ghost vertex (%g, %g) or (%g, %g)",
+                     static_cast<double>(prevVertex.x), static_cast<double>(prevVertex.y),
+                     static_cast<double>(nextVertex.x), static_cast<double>(nextVertex.y));
+        return false;
+    }
+    if (!Create("ChainShape::CreateChain", vertices, count, false)) return false;
+    m_prevVertex = prevVertex;
+    m_nextVertex = nextVertex;
+    m_hasPrevVertex = true;
+    m_hasNextVertex = true;
+    m_oneSided = true;
+    return true;
+}
+
 void ChainShape::SetPrevVertex(const Vec2& prevVertex) {
     if (!prevVertex.IsValid()) {
         TUMBLE_ERROR("ChainShape::SetPrevVertex", "non-finite vertex (%g, %g)", static_cast<double>(prevVertex.x),
@@ -125,6 +142,7 @@ void ChainShape::GetChildEdge(EdgeShape* edge, int32_t index) const {
         edge->m_vertex3 = m_nextVertex;
         edge->m_hasVertex3 = m_hasNextVertex;
     }
+    edge->m_oneSided = m_oneSided;
 }
 
 Shape* ChainShape::Clone(BlockAllocator* allocator) const {
@@ -147,6 +165,7 @@ Shape* ChainShape::Clone(BlockAllocator* allocator) const {
     clone->m_nextVertex = m_nextVertex;
     clone->m_hasPrevVertex = m_hasPrevVertex;
     clone->m_hasNextVertex = m_hasNextVertex;
+    clone->m_oneSided = m_oneSided;
     return clone;
 }
 
@@ -163,6 +182,7 @@ bool ChainShape::RayCast(RayCastOutput* output, const RayCastInput& input, const
     EdgeShape edge;
     edge.m_vertex1 = m_vertices[childIndex];
     edge.m_vertex2 = m_vertices[childIndex + 1];
+    edge.m_oneSided = m_oneSided;
     return edge.EdgeShape::RayCast(output, input, xf, 0);
 }
 

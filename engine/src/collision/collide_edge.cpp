@@ -5,7 +5,7 @@
 // sideways (a "ghost collision"). The ghost vertices m_vertex0 / m_vertex3 tell an edge about its
 // neighbours, so that each edge only accepts contact normals inside the cone it owns: for a convex joint
 // the cone between the two faces' normals, for a concave joint only its own normal. Normals a neighbour
-// should produce are left to the neighbour.
+// should produce are left to the neighbour. A one-sided edge (Box2D 2.4) ignores shapes whose centre is behind it.
 #include "tumble/circle_shape.h"
 #include "tumble/collision.h"
 #include "tumble/edge_shape.h"
@@ -25,6 +25,7 @@ void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Tran
     const float u = Dot(e, B - Q);                                     // > 0 when Q is before B along e
     const float v = Dot(e, Q - A);                                     // > 0 when Q is past A along e
     const float radius = edgeA->m_radius + circleB->m_radius + margin; // the cut-off, speculative margin included
+    if (edgeA->m_oneSided && Dot(Vec2(e.y, -e.x), Q - A) < 0.0f) return;
 
     ContactFeature cf;
     cf.indexB = 0;
@@ -134,6 +135,7 @@ void CollideEdgeAndPolygon(Manifold* manifold, const EdgeShape* edgeA, const Tra
     edge1.Normalize();
     const Vec2 normal1(edge1.y, -edge1.x);
     const float offset1 = Dot(normal1, centroidB - v1);
+    if (edgeA->m_oneSided && offset1 < 0.0f) return;
 
     Vec2 normal0, normal2;
     float offset0 = 0.0f, offset2 = 0.0f;

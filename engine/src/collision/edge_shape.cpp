@@ -8,22 +8,50 @@
 
 namespace tumble {
 
-void EdgeShape::Set(const Vec2& v1, const Vec2& v2) {
+namespace {
+
+// A segment needs finite ends at least the polygon weld distance (0.5 * linearSlop) apart to have a normal.
+bool IsValidSegment(const char* call, const Vec2& v1, const Vec2& v2) {
     if (!v1.IsValid() || !v2.IsValid()) {
-        TUMBLE_ERROR("EdgeShape::Set", "non-finite vertex (%g, %g) - (%g, %g)", static_cast<double>(v1.x),
+        TUMBLE_ERROR(call, "non-finite vertex (%g, %g) - (%g, %g)", static_cast<double>(v1.x),
                      static_cast<double>(v1.y), static_cast<double>(v2.x), static_cast<double>(v2.y));
-        return;
+        return false;
     }
     const float weld = 0.5f * linearSlop;
     if (DistanceSquared(v1, v2) < weld * weld) {
-        TUMBLE_ERROR("EdgeShape::Set", "zero-length edge: |v2 - v1| = %g m < %g m",
-                     static_cast<double>(Distance(v1, v2)), static_cast<double>(weld));
-        return;
+        TUMBLE_ERROR(call, "zero-length edge: |v2 - v1| = %g m < %g m", static_cast<double>(Distance(v1, v2)),
+                     static_cast<double>(weld));
+        return false;
     }
+    return true;
+}
+
+} // namespace
+
+void EdgeShape::Set(const Vec2& v1, const Vec2& v2) {
+    if (!IsValidSegment("EdgeShape::Set", v1, v2)) return;
     m_vertex1 = v1;
     m_vertex2 = v2;
     m_hasVertex0 = false;
     m_hasVertex3 = false;
+    m_oneSided = false;
+}
+
+void EdgeShape::SetOneSided(const Vec2& v0, const Vec2& v1, const Vec2& v2, const Vec2& v3) {
+    if (!IsValidSegment("EdgeShape::SetOneSided", v1, v2)) return;
+    if (!v0.IsValid() || !v3.IsValid()) {
+        TUMBLE_ERROR("EdgeShape::SetOneSided", "non-finite ghost vertex (%g, %g) or (%g, %g); unchanged",
+                     static_cast<double>(v0.x), static_cast<double>(v0.y), static_cast<double>(v3.x),
+                     static_cast<double>(v3.y));
+        return;
+    }
+    m_vertex0 = v0;
+    m_vertex1 = v1;
+    m_vertex2 = v2;
+    m_vertex3 = v3;
+    m_hasVertex0 = true;
+    m_hasVertex3 = true;
+    m_oneSided = true;
 }
 
 Shape* EdgeShape::Clone(BlockAllocator* allocator) const {
@@ -47,6 +75,7 @@ bool EdgeShape::RayCast(RayCastOutput* output, const RayCastInput& input, const 
     normal.Normalize();
 
     const float numerator = Dot(normal, m_vertex1 - p1);
+    if (m_oneSided && numerator > 0.0f) return false; // the ray starts behind a one-sided edge
     const float denominator = Dot(normal, d);
     if (denominator == 0.0f) return false;
     const float t = numerator / denominator;

@@ -69,6 +69,11 @@ Fixture* Body::CreateFixture(const FixtureDef* def) {
                      double(def->restitution));
         return nullptr;
     }
+    if (!IsValid(def->restitutionThreshold) || def->restitutionThreshold < 0.0f) {
+        TUMBLE_ERROR("Body::CreateFixture", "restitutionThreshold %g must be finite and >= 0; no fixture created",
+                     double(def->restitutionThreshold));
+        return nullptr;
+    }
     if (!IsValid(def->shape->m_radius) || def->shape->m_radius < 0.0f) {
         TUMBLE_ERROR("Body::CreateFixture", "shape radius %g must be finite and >= 0; no fixture created",
                      double(def->shape->m_radius));

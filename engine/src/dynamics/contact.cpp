@@ -91,6 +91,11 @@ void Contact::ResetRestitution() {
     m_restitution = MixRestitution(m_fixtureA->m_restitution, m_fixtureB->m_restitution);
 }
 
+void Contact::ResetRestitutionThreshold() {
+    m_restitutionThreshold =
+        MixRestitutionThreshold(m_fixtureA->m_restitutionThreshold, m_fixtureB->m_restitutionThreshold);
+}
+
 Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, int32_t indexB,
                          BlockAllocator* allocator) {
     const Shape::Type typeA = fixtureA->GetType();
@@ -117,6 +122,8 @@ Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, i
     c->m_manifold.pointCount = 0;
     c->m_friction = MixFriction(fixtureA->m_friction, fixtureB->m_friction);
     c->m_restitution = MixRestitution(fixtureA->m_restitution, fixtureB->m_restitution);
+    c->m_restitutionThreshold =
+        MixRestitutionThreshold(fixtureA->m_restitutionThreshold, fixtureB->m_restitutionThreshold);
     return c;
 }
 

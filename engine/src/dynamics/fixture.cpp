@@ -20,6 +20,7 @@ void Fixture::Create(BlockAllocator* allocator, Body* body, const FixtureDef* de
     m_userData = def->userData;
     m_friction = def->friction;
     m_restitution = def->restitution;
+    m_restitutionThreshold = def->restitutionThreshold;
     m_body = body;
     m_next = nullptr;
     m_filter = def->filter;
@@ -163,6 +164,15 @@ void Fixture::SetRestitution(float restitution) {
         return;
     }
     m_restitution = restitution;
+}
+
+void Fixture::SetRestitutionThreshold(float threshold) {
+    if (!IsValid(threshold) || threshold < 0.0f) {
+        TUMBLE_ERROR("Fixture::SetRestitutionThreshold", "threshold %g must be finite and >= 0; unchanged",
+                     double(threshold));
+        return;
+    }
+    m_restitutionThreshold = threshold;
 }
 
 } // namespace tumble

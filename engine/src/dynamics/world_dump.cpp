@@ -46,8 +46,9 @@ void DumpShape(std::string* out, const Shape* shape) {
             Append(out, "    shape.m_vertex2.Set(%.9g, %.9g); shape.m_vertex3.Set(%.9g, %.9g);\n",
                    double(edge->m_vertex2.x), double(edge->m_vertex2.y), double(edge->m_vertex3.x),
                    double(edge->m_vertex3.y));
-            Append(out, "    shape.m_hasVertex0 = %s; shape.m_hasVertex3 = %s;\n",
-                   edge->m_hasVertex0 ? "true" : "false", edge->m_hasVertex3 ? "true" : "false");
+            Append(out, "    shape.m_hasVertex0 = %s; shape.m_hasVertex3 = %s; shape.m_oneSided = %s;\n",
+                   edge->m_hasVertex0 ? "true" : "false", edge->m_hasVertex3 ? "true" : "false",
+                   edge->m_oneSided ? "true" : "false");
             break;
         }
         case Shape::e_polygon: {
@@ -71,6 +72,7 @@ void DumpShape(std::string* out, const Shape* shape) {
                               chain->m_hasPrevVertex && chain->m_prevVertex == chain->m_vertices[chain->m_count - 2];
             if (loop) {
                 Append(out, "    ChainShape shape; shape.CreateLoop(vs, %d);\n", int(chain->m_count - 1));
+                if (chain->m_oneSided) Append(out, "    shape.m_oneSided = true;\n");
                 break;
             }
             Append(out, "    ChainShape shape; shape.CreateChain(vs, %d);\n", int(chain->m_count));
@@ -80,6 +82,7 @@ void DumpShape(std::string* out, const Shape* shape) {
             if (chain->m_hasNextVertex)
                 Append(out, "    shape.SetNextVertex(Vec2(%.9g, %.9g));\n", double(chain->m_nextVertex.x),
                        double(chain->m_nextVertex.y));
+            if (chain->m_oneSided) Append(out, "    shape.m_oneSided = true;\n");
             break;
         }
         default:

@@ -515,7 +515,6 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
     context.contactSoftness = MakeSoft(contactHertz, world->m_contactDampingRatio, context.h);
     context.staticSoftness = MakeSoft(2.0f * contactHertz, world->m_contactDampingRatio, context.h);
     context.jointSoftness = MakeSoft(world->m_jointHertz, world->m_jointDampingRatio, context.h);
-    context.restitutionThreshold = world->m_restitutionThreshold;
     context.maxContactPushSpeed = world->m_contactPushSpeed;
     context.maxLinearSpeed = maxTranslation * context.inv_dt;
 

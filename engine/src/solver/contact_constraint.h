@@ -40,6 +40,7 @@ struct ContactConstraint {
     float invMassA = 0.0f, invIA = 0.0f, invMassB = 0.0f, invIB = 0.0f;
     float friction = 0.0f;
     float restitution = 0.0f;
+    float restitutionThreshold = 0.0f; ///< approach speed below which the point does not bounce (m/s)
     float tangentSpeed = 0.0f;
     Softness softness;
     int32_t indexA = -1; ///< solver index, -1 for a body without state (static)

@@ -19,6 +19,7 @@ void PrepareContactConstraint(const Contact* contact, const StepContext& context
     cc->normal = wm.normal;
     cc->friction = contact->GetFriction();
     cc->restitution = contact->GetRestitution();
+    cc->restitutionThreshold = contact->GetRestitutionThreshold();
     cc->tangentSpeed = contact->GetTangentSpeed();
     cc->pointCount = manifold.pointCount;
     cc->invMassA = bodies.invMassA;
@@ -173,7 +174,6 @@ void SolveContacts(StepContext* context, ContactConstraint* constraints, const i
 
 void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, const int32_t* order,
                              int32_t count) {
-    const float threshold = context->restitutionThreshold;
     for (int32_t i = 0; i < count; ++i) {
         ContactConstraint& cc = constraints[order[i]];
         if (cc.restitution == 0.0f) continue;
@@ -185,7 +185,7 @@ void ApplyContactRestitution(StepContext* context, ContactConstraint* constraint
         for (int32_t j = 0; j < cc.pointCount; ++j) {
             ContactConstraintPoint& cp = cc.points[j];
             // Only points that approached fast enough and were actually pushed bounce.
-            if (cp.relativeVelocity > -threshold || cp.totalNormalImpulse == 0.0f) continue;
+            if (cp.relativeVelocity > -cc.restitutionThreshold || cp.totalNormalImpulse == 0.0f) continue;
             const Vec2 rA = cp.anchorA, rB = cp.anchorB;
             const float vn = Dot(B.v + Cross(B.w, rB) - A.v - Cross(A.w, rA), normal);
             float impulse = -cp.normalMass * (vn + cc.restitution * cp.relativeVelocity);

@@ -135,6 +135,7 @@ void WideContactSolver<W>::WriteLane(const ContactConstraint& cc, int lane, Wide
     SetLane(&wc.friction, lane, cc.friction);
     SetLane(&wc.tangentSpeed, lane, cc.tangentSpeed);
     SetLane(&wc.restitution, lane, cc.restitution);
+    SetLane(&wc.restitutionThreshold, lane, -cc.restitutionThreshold);
     wc.anyRestitution = wc.anyRestitution || cc.restitution != 0.0f;
     SetLane(&wc.biasRate, lane, cc.softness.biasRate);
     SetLane(&wc.massScale, lane, cc.softness.massScale);
@@ -300,7 +301,6 @@ void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts,
 template <typename W>
 void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* contacts, int32_t wideCount) {
     BodyState* states = context->states;
-    const W threshold = W::Splat(-context->restitutionThreshold);
     const W zero = W::Zero();
     const W one = W::Splat(1.0f);
     for (int32_t wi = 0; wi < wideCount; ++wi) {
@@ -313,7 +313,7 @@ void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* con
         for (int j = 0; j < 2; ++j) {
             WidePoint<W>& p = c.points[j];
             // Lanes that approached fast enough, were pushed, and bounce.
-            const W fast = Select(GreaterThan(threshold, p.relativeVelocity), one, zero);
+            const W fast = Select(GreaterThan(c.restitutionThreshold, p.relativeVelocity), one, zero);
             const W pushed = Select(GreaterThan(p.totalNormalImpulse, zero), fast, zero);
             const W apply = GreaterThan(Select(bouncy, pushed, zero), zero);
             const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;

@@ -33,6 +33,7 @@ struct WideContact {
     W invMassA, invIA, invMassB, invIB;
     W normalX, normalY;
     W friction, tangentSpeed, restitution;
+    W restitutionThreshold; ///< minus the approach speed below which a lane does not bounce (m/s)
     W biasRate, massScale, impulseScale;
     WidePoint<W> points[2];
     bool anyRestitution; ///< some lane bounces: the restitution stage skips the others

@@ -24,7 +24,6 @@ struct StepContext {
     Softness jointSoftness;            ///< rigid joint rows (joint hertz 60, damping ratio 2 by default)
     Softness contactSoftness;          ///< contacts between two movable bodies
     Softness staticSoftness;           ///< contacts against a static body (stiffer: twice the hertz)
-    float restitutionThreshold = 1.0f; ///< approach speed below which restitution is ignored (m/s)
     float maxContactPushSpeed = 3.0f;  ///< the fastest a contact pushes overlapping bodies apart (m/s)
     float maxLinearSpeed = 0.0f;       ///< velocity cap, maxTranslation / dt (m/s)
 
