@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "tumble/collision_statistics.h"
 #include "tumble/math.h"
 #include "tumble/settings.h"
 
@@ -94,9 +95,9 @@ int32_t ClipSegmentToLine(ClipVertex vOut[2], const ClipVertex vIn[2], const Vec
                           int32_t vertexIndexA);
 
 /// True when child indexA of shapeA and child indexB of shapeB overlap (GJK distance, radii included,
-/// below 10 * float epsilon).
+/// below 10 * float epsilon). Counts its Distance call into *statistics when given.
 bool TestOverlap(const Shape* shapeA, int32_t indexA, const Shape* shapeB, int32_t indexB, const Transform& xfA,
-                 const Transform& xfB);
+                 const Transform& xfB, CollisionStatistics* statistics = nullptr);
 
 // The shape-pair manifolds. Each keeps the points whose separation is at most `margin` (m): 0 gives the
 // touching points only (the book's manifolds); the solver passes a positive margin for speculative points.

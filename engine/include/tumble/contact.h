@@ -121,8 +121,9 @@ class Contact {
     ~Contact() = default;
 
     /// Updates the manifolds and the touching flag, matching the impulses of persisting points (warm starting)
-    /// and telling the listener of Begin/End/PreSolve. speculativeTime (s) scales the speculative margin.
-    void Update(ContactListener* listener, float speculativeTime);
+    /// and telling the listener of Begin/End/PreSolve. speculativeTime (s) scales the speculative margin. Sensor
+    /// overlap tests count into *statistics.
+    void Update(ContactListener* listener, float speculativeTime, CollisionStatistics* statistics);
 
     uint32_t m_flags = 0;
     Contact* m_prev = nullptr;

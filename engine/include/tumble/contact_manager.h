@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "tumble/broad_phase.h"
+#include "tumble/collision_statistics.h"
 #include "tumble/pair_set.h"
 
 namespace tumble {
@@ -43,6 +44,8 @@ class ContactManager {
     ContactListener* m_contactListener = nullptr;
     /// The step time the speculative margin is scaled by (s); set by World::Step before Collide.
     float m_speculativeTime = 0.0f;
+    /// The world's query counters (World::GetStatistics): sensors' overlap tests and continuous collision count here.
+    CollisionStatistics m_statistics;
     /// The world's allocator, for contacts.
     BlockAllocator* m_allocator = nullptr;
     /// The proxy pairs that have a contact.

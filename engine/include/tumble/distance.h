@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "tumble/collision_statistics.h"
 #include "tumble/math.h"
 #include "tumble/settings.h"
 
@@ -78,8 +79,9 @@ struct DistanceOutput {
 inline constexpr int32_t maxGJKIterations = 20;
 
 /// Computes the closest points between two shapes by GJK, starting from and updating cache.
-/// Allocates nothing; at most maxGJKIterations iterations.
-void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* input);
+/// Allocates nothing; at most maxGJKIterations iterations. Counts the call into *statistics when given.
+void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* input,
+              CollisionStatistics* statistics = nullptr);
 
 /// The input of ShapeCast: B moves by translationB (m) from transformB; A stays.
 struct ShapeCastInput {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "tumble/collision_statistics.h"
 #include "tumble/distance.h"
 #include "tumble/sweep.h"
 
@@ -41,6 +42,7 @@ inline constexpr int32_t maxTOIRootIterations = 50;
 /// separating-axis root finding as in Box2D; when the sweeps rotate, a "never touch" verdict is only trusted
 /// after conservative advancement (bounded point speeds) confirms it, so a spinning shape cannot pass through
 /// the other unseen. Allocates nothing; never loops forever (the caps above; e_failed when reached).
-void TimeOfImpact(TOIOutput* output, const TOIInput* input);
+/// Counts the call, and the Distance calls it makes, into *statistics when given.
+void TimeOfImpact(TOIOutput* output, const TOIInput* input, CollisionStatistics* statistics = nullptr);
 
 } // namespace tumble

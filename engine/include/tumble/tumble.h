@@ -34,6 +34,7 @@
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
 #include "tumble/time_step.h"
+#include "tumble/collision_statistics.h"
 #include "tumble/user_data.h"
 #include "tumble/world.h"
 #include "tumble/world_callbacks.h"

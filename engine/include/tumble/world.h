@@ -128,6 +128,10 @@ class World {
     const ContactManager& GetContactManager() const { return m_contactManager; }
     /// Timings of the last Step.
     const Profile& GetProfile() const { return m_profile; }
+    /// This world's distance and time-of-impact counters since creation or the last reset (Box2D 2.4's
+    /// b2_gjkCalls ... b2_toiRootMaxIters, which 2.4 keeps in globals).
+    const CollisionStatistics& GetStatistics() const { return m_contactManager.m_statistics; }
+    void ResetStatistics() { m_contactManager.m_statistics = CollisionStatistics{}; }
 
     /// Appends a human-readable description of the whole world state (bodies, fixtures, shapes, joints) to out,
     /// for bug reports. The engine does no I/O: print or save the string yourself.

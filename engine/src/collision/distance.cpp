@@ -287,7 +287,9 @@ struct Simplex {
 
 } // namespace
 
-void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* input) {
+void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* input,
+              CollisionStatistics* statistics) {
+    if (statistics != nullptr) ++statistics->gjkCalls;
     const DistanceProxy& proxyA = input->proxyA;
     const DistanceProxy& proxyB = input->proxyB;
     const Transform& xfA = input->transformA;
@@ -347,6 +349,10 @@ void Distance(DistanceOutput* output, SimplexCache* cache, const DistanceInput* 
     output->distance = Distance(output->pointA, output->pointB);
     output->iterations = iteration;
     simplex.WriteCache(cache);
+    if (statistics != nullptr) {
+        statistics->gjkIters += iteration;
+        statistics->gjkMaxIters = Max(statistics->gjkMaxIters, iteration);
+    }
 
     if (input->useRadii) {
         const float rA = proxyA.m_radius;

@@ -106,7 +106,7 @@ int32_t ClipSegmentToLine(ClipVertex vOut[2], const ClipVertex vIn[2], const Vec
 }
 
 bool TestOverlap(const Shape* shapeA, int32_t indexA, const Shape* shapeB, int32_t indexB, const Transform& xfA,
-                 const Transform& xfB) {
+                 const Transform& xfB, CollisionStatistics* statistics) {
     DistanceInput input;
     input.proxyA.Set(shapeA, indexA);
     input.proxyB.Set(shapeB, indexB);
@@ -115,7 +115,7 @@ bool TestOverlap(const Shape* shapeA, int32_t indexA, const Shape* shapeB, int32
     input.useRadii = true;
     SimplexCache cache;
     DistanceOutput output;
-    Distance(&output, &cache, &input);
+    Distance(&output, &cache, &input, statistics);
     return output.distance < 10.0f * 1.1920929e-7f;
 }
 

@@ -142,9 +142,22 @@ struct SeparationFunction {
     }
 };
 
+// The advancement count goes into the statistics however the search ends.
+struct TOICounter {
+    CollisionStatistics* statistics;
+    const TOIOutput* output;
+    ~TOICounter() {
+        if (statistics == nullptr) return;
+        statistics->toiIters += output->iterations;
+        statistics->toiMaxIters = Max(statistics->toiMaxIters, output->iterations);
+    }
+};
+
 } // namespace
 
-void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
+void TimeOfImpact(TOIOutput* output, const TOIInput* input, CollisionStatistics* statistics) {
+    if (statistics != nullptr) ++statistics->toiCalls;
+    const TOICounter counter{statistics, output};
     output->state = TOIOutput::e_unknown;
     output->t = input->tMax;
     output->iterations = 0;
@@ -201,7 +214,7 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
         distanceInput.transformA = xfA;
         distanceInput.transformB = xfB;
         DistanceOutput distanceOutput;
-        Distance(&distanceOutput, &cache, &distanceInput);
+        Distance(&distanceOutput, &cache, &distanceInput, statistics);
 
         if (distanceOutput.distance <= 0.0f) {
             // The cores overlap: continuous collision cannot help.
@@ -265,7 +278,9 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
 
             // s1 > target > s2: find the crossing.
             float a1 = t1, a2 = t2;
+            int32_t rootIterations = 0;
             for (int32_t rootIteration = 0; rootIteration < maxTOIRootIterations; ++rootIteration) {
+                ++rootIterations;
                 // The secant rule converges fast on smooth motion; bisection guarantees progress.
                 const float t = (rootIteration & 1) ? a1 + (target - s1) * (a2 - a1) / (s2 - s1) : 0.5f * (a1 + a2);
                 const float s = fcn.Evaluate(indexA, indexB, t);
@@ -281,6 +296,10 @@ void TimeOfImpact(TOIOutput* output, const TOIInput* input) {
                     s2 = s;
                 }
                 t2 = a1; // if the root finder runs out, the last safe time
+            }
+            if (statistics != nullptr) {
+                statistics->toiRootIters += rootIterations;
+                statistics->toiRootMaxIters = Max(statistics->toiRootMaxIters, rootIterations);
             }
 
             ++pushBackIteration;

@@ -137,7 +137,7 @@ void Contact::Destroy(Contact* contact, BlockAllocator* allocator) {
     allocator->Free(contact, static_cast<int32_t>(sizeof(Contact)));
 }
 
-void Contact::Update(ContactListener* listener, float speculativeTime) {
+void Contact::Update(ContactListener* listener, float speculativeTime, CollisionStatistics* statistics) {
     const Manifold oldManifold = m_manifold;
 
     // Re-enable every step: PreSolve may disable it for this step only.
@@ -153,7 +153,8 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
 
     if (sensor) {
         // Sensors only detect overlap: no manifold, no response.
-        touching = TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB);
+        touching = TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB,
+                               statistics);
         m_manifold.pointCount = 0;
         m_solverManifold.pointCount = 0;
     } else {

@@ -88,7 +88,7 @@ void ContactManager::Collide() {
             continue;
         }
 
-        c->Update(m_contactListener, m_speculativeTime);
+        c->Update(m_contactListener, m_speculativeTime, &m_statistics);
         c = c->GetNext();
     }
 }

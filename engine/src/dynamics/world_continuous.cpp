@@ -16,6 +16,7 @@ namespace {
 
 struct SweepQuery {
     World* world;
+    CollisionStatistics* statistics; ///< the world's counters
     Body* body;
     Fixture* fixture;
     int32_t childIndex;
@@ -48,7 +49,7 @@ struct SweepQuery {
         input.sweepB = still;
         input.tMax = fraction;
         TOIOutput output;
-        TimeOfImpact(&output, &input);
+        TimeOfImpact(&output, &input, statistics);
         // t = 0 means the shapes already overlap at the start: the contact solver owns that pair.
         if (output.state == TOIOutput::e_touching && 0.0f < output.t && output.t < fraction) fraction = output.t;
         return true;
@@ -76,6 +77,7 @@ void WorldSolver::SweepBody(World* world, int32_t solverIndex, bool bullet) {
     query.bullet = bullet;
     query.fraction = 1.0f;
     query.broadPhase = &world->m_contactManager.m_broadPhase;
+    query.statistics = &world->m_contactManager.m_statistics;
     query.filter = world->m_contactManager.m_contactFilter;
     for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next) {
         if (f->IsSensor()) continue;
