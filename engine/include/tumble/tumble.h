@@ -31,6 +31,7 @@
 #include "tumble/contact.h"
 #include "tumble/contact_manager.h"
 #include "tumble/fixed_step_driver.h"
+#include "tumble/rope.h"
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
 #include "tumble/time_step.h"
