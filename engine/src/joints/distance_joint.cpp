@@ -177,12 +177,12 @@ void JointSolver::Solve(DistanceJoint* j, StepContext* context, bool useBias) {
     }
     if (s.hasStops) {
         {
-            const RowScales r = LimitRow(length - j->m_minLength, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(length - j->m_minLength, useBias, context->inv_h, maxLinearCorrection);
             const float lower = RowImpulse(s.axialMass, Dot(u, p.RelativeVelocity(rA, rB)), r, j->m_lowerImpulse);
             p.ApplyImpulse(rA, rB, ClampPositive(&j->m_lowerImpulse, lower) * u);
         }
         {
-            const RowScales r = LimitRow(j->m_maxLength - length, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(j->m_maxLength - length, useBias, context->inv_h, maxLinearCorrection);
             const float upper = RowImpulse(s.axialMass, -Dot(u, p.RelativeVelocity(rA, rB)), r, j->m_upperImpulse);
             p.ApplyImpulse(rA, rB, -ClampPositive(&j->m_upperImpulse, upper) * u);
         }

@@ -12,7 +12,8 @@
 //     the relax pass (0, 1, 0), so that position error is pushed out without adding energy;
 //   * springs (frequencyHz > 0): the user's softness in both passes;
 //   * one-sided limits on C >= 0: speculative while not reached (bias = C / h, rigid: the row only stops the
-//     approach that would cross it within the substep), soft while violated; accumulated impulse >= 0.
+//     approach that would cross it within the substep); while violated, rigid with a Baumgarte bias when solving
+//     with bias, rigid and unbiased relaxing; accumulated impulse >= 0.
 // Motors and friction rows have no bias; their accumulated impulse is clamped to +/- max force * h.
 // The parts: BodyPair (the two states), the point part (2 rows, PointMass), the angle part (K = iA + iB), the
 // axis part (one row along n), the row scales and the clamped accumulation. Inline and allocation-free.
@@ -158,10 +159,18 @@ inline RowScales RigidRow(float C, const Softness& soft, bool useBias) {
 inline RowScales SpringRow(float C, const Softness& spring) {
     return RowScales{spring.biasRate * C, spring.massScale, spring.impulseScale};
 }
-/// A one-sided row that wants C >= 0: speculative while C > 0, soft when violated (with bias), rigid relaxing.
-inline RowScales LimitRow(float C, const Softness& soft, bool useBias, float inv_h) {
+/// A one-sided row that wants C >= 0: speculative while C > 0. Violated, it is rigid with a Baumgarte bias,
+/// bias = max(baumgarte C, -maxCorrection) / h, when solving with bias, and rigid without bias relaxing. Not soft:
+/// a soft row leaks impulseScale of its accumulated impulse each iteration, so a steady load (a motor, or a gear,
+/// pushing into the stop) leaves a steady error of load / (m omega^2) -- a motor plank 2.5 mrad past its limit, a
+/// geared slider 5.7 mm through its stop (Box2D 2.4.1's position phase: 0.17 mrad and 0). A rigid row has no leak:
+/// the error decays by (1 - baumgarte) per substep whatever the load, and the relax pass removes the velocity
+/// the bias added. maxCorrection (m or rad) caps the push of a deep violation, as Box2D 2.4's
+/// maxLinearCorrection / maxAngularCorrection do.
+inline RowScales LimitRow(float C, bool useBias, float inv_h, float maxCorrection) {
     if (C > 0.0f) return RowScales{C * inv_h, 1.0f, 0.0f};
-    return RigidRow(C, soft, useBias);
+    if (!useBias) return RowScales{};
+    return RowScales{Max(baumgarte * C, -maxCorrection) * inv_h, 1.0f, 0.0f};
 }
 
 /// The impulse of a one-row constraint of effective mass `mass` (1 / K).

@@ -174,12 +174,12 @@ void JointSolver::Solve(RevoluteJoint* j, StepContext* context, bool useBias) {
     if (j->m_enableLimit && !fixedRotation) {
         const float angle = s.deltaAngle + p.DeltaAngle();
         {
-            const RowScales r = LimitRow(angle - j->m_lowerAngle, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(angle - j->m_lowerAngle, useBias, context->inv_h, maxAngularCorrection);
             const float lower = RowImpulse(s.axialMass, p.B->w - p.A->w, r, j->m_lowerImpulse);
             p.ApplyAngular(ClampPositive(&j->m_lowerImpulse, lower));
         }
         {
-            const RowScales r = LimitRow(j->m_upperAngle - angle, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(j->m_upperAngle - angle, useBias, context->inv_h, maxAngularCorrection);
             const float upper = RowImpulse(s.axialMass, p.A->w - p.B->w, r, j->m_upperImpulse);
             p.ApplyAngular(-ClampPositive(&j->m_upperImpulse, upper));
         }

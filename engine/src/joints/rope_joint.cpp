@@ -89,7 +89,7 @@ void JointSolver::Solve(RopeJoint* j, StepContext* context, bool useBias) {
     const Vec2 rB = p.AnchorB(s);
     float length = 0.0f;
     const Vec2 u = RopeDirection(p.Separation(s, rA, rB), &length);
-    const RowScales r = LimitRow(j->m_maxLength - length, context->jointSoftness, useBias, context->inv_h);
+    const RowScales r = LimitRow(j->m_maxLength - length, useBias, context->inv_h, maxLinearCorrection);
     float tension = -j->m_impulse;
     const float impulse = RowImpulse(s.axialMass, -Dot(u, p.RelativeVelocity(rA, rB)), r, tension);
     const float applied = ClampPositive(&tension, impulse);

@@ -193,13 +193,13 @@ void JointSolver::Solve(WheelJoint* j, StepContext* context, bool useBias) {
     if (j->m_enableLimit) {
         {
             const RowScales r =
-                LimitRow(translation - j->m_lowerTranslation, context->jointSoftness, useBias, context->inv_h);
+                LimitRow(translation - j->m_lowerTranslation, useBias, context->inv_h, maxLinearCorrection);
             const float lower = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_lowerImpulse);
             axial.Apply(p, ClampPositive(&j->m_lowerImpulse, lower));
         }
         {
             const RowScales r =
-                LimitRow(j->m_upperTranslation - translation, context->jointSoftness, useBias, context->inv_h);
+                LimitRow(j->m_upperTranslation - translation, useBias, context->inv_h, maxLinearCorrection);
             const float upper = RowImpulse(s.axialMass, -axial.Velocity(p), r, j->m_upperImpulse);
             axial.Apply(p, -ClampPositive(&j->m_upperImpulse, upper));
         }
