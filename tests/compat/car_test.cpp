@@ -53,7 +53,8 @@ float LargestTravel(World* world, const Car& car, int32 steps) {
     float largest = 0.0f;
     for (int32 i = 0; i < steps; ++i) {
         world->Step(timeStep, velocityIterations, positionIterations);
-        for (WheelJoint* j : car.springs) largest = Max(largest, Abs(j->GetJointTranslation()));
+        for (WheelJoint* j : car.springs)
+            largest = Max(largest, Abs(j->GetJointTranslation()));
     }
     return largest;
 }
@@ -66,7 +67,8 @@ TEST(Car24, RestsAtTheSuspensionsStaticDeflection) {
     // Each spring carries half the chassis: F = M g / 2, deflection F / k along the axis (compression positive).
     const float k = car.springs[0]->GetStiffness();
     const float expected = 0.5f * car.chassis->GetMass() * 10.0f / k;
-    for (WheelJoint* j : car.springs) EXPECT_NEAR(j->GetJointTranslation(), expected, 0.1f * expected);
+    for (WheelJoint* j : car.springs)
+        EXPECT_NEAR(j->GetJointTranslation(), expected, 0.1f * expected);
 }
 
 TEST(Car24, TravelLimitsHoldThroughAHardLanding) {
@@ -86,11 +88,13 @@ TEST(Car24, TheMotorDrivesItForward) {
     World world(Vec2(0.0f, -10.0f));
     EdgeGround(&world);
     const Car car = MakeCar(&world, 0.0f, 4.0f, true);
-    for (WheelJoint* j : car.springs) j->SetMotorSpeed(-10.0f); // clockwise: rolls to the right
+    for (WheelJoint* j : car.springs)
+        j->SetMotorSpeed(-10.0f); // clockwise: rolls to the right
     StepFor(&world, 180);
     EXPECT_GT(car.chassis->GetPosition().x, 3.0f);
     EXPECT_LT(Abs(car.chassis->GetAngle()), 0.2f);
-    for (WheelJoint* j : car.springs) EXPECT_LE(Abs(j->GetJointTranslation()), 0.25f + linearSlop);
+    for (WheelJoint* j : car.springs)
+        EXPECT_LE(Abs(j->GetJointTranslation()), 0.25f + linearSlop);
 }
 
 TEST(Car24, LimitSettersValidateAndWake) {

@@ -12,7 +12,8 @@ inline constexpr int32 velocityIterations = 8;
 inline constexpr int32 positionIterations = 3;
 
 inline void StepFor(World* world, int32 steps) {
-    for (int32 i = 0; i < steps; ++i) world->Step(timeStep, velocityIterations, positionIterations);
+    for (int32 i = 0; i < steps; ++i)
+        world->Step(timeStep, velocityIterations, positionIterations);
 }
 
 /// The testbed's ground: a static body with a long two-sided edge along y = 0.

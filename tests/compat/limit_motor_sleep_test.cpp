@@ -37,6 +37,29 @@ TEST(LimitUnderMotor, GearedSliderRestsOnItsLowerLimit) {
     EXPECT_GT(below, -0.01f);
 }
 
+// A prismatic motor of 500 N driving a 0.25 kg box into the upper stop: Box2D 2.4.1 rests it on the stop.
+TEST(LimitUnderMotor, PrismaticMotorRestsOnItsUpperLimit) {
+    World world(Vec2(0.0f, -10.0f));
+    BodyDef gd;
+    Body* ground = world.CreateBody(&gd);
+    Body* box = DynamicBox(&world, Vec2(0.0f, 1.0f), 0.5f, 0.25f);
+    PrismaticJointDef pd;
+    pd.Initialize(ground, box, box->GetPosition(), Vec2(1.0f, 0.0f));
+    pd.enableLimit = true;
+    pd.lowerTranslation = -1.0f;
+    pd.upperTranslation = 1.0f;
+    pd.enableMotor = true;
+    pd.motorSpeed = 3.0f;
+    pd.maxMotorForce = 500.0f;
+    auto* j = static_cast<PrismaticJoint*>(world.CreateJoint(&pd));
+    StepFor(&world, 180);
+    const float past = j->GetJointTranslation() - j->GetUpperLimit();
+    ::testing::Test::RecordProperty("rest_past_upper_m", std::to_string(past));
+    EXPECT_LT(Abs(past), 0.1f * linearSlop);
+    // The stop carries the motor's whole force.
+    EXPECT_NEAR(j->GetMotorForce(1.0f / timeStep), 500.0f, 1.0f);
+}
+
 // A game sets its motor every step (the Cannon Game's barrel, a car's throttle): the bodies must still sleep.
 TEST(MotorSetters, SettingTheSameValueEveryStepLetsTheBodiesSleep) {
     World world(Vec2(0.0f, -10.0f));
@@ -93,7 +116,7 @@ TEST(StaticBodies, AreNeverAwake) {
     RevoluteJointDef jd;
     jd.Initialize(ground, box, Vec2(0.5f, 0.5f));
     world.CreateJoint(&jd); // CreateJoint wakes both bodies: not the static one
-    StepFor(&world, 5);         // the ground joined the box's island through a contact and a joint
+    StepFor(&world, 5);     // the ground joined the box's island through a contact and a joint
     EXPECT_TRUE(box->IsAwake());
     EXPECT_FALSE(ground->IsAwake());
     ground->SetAwake(true);

@@ -32,7 +32,8 @@ struct Flight {
 Flight ThrowUp(bool oneSided, bool box, int32 steps) {
     World world(Vec2(0.0f, -10.0f));
     Platform(&world, oneSided);
-    Body* body = box ? DynamicBox(&world, Vec2(0.0f, 1.0f), 0.25f, 0.25f) : DynamicBall(&world, Vec2(0.0f, 1.0f), 0.25f);
+    Body* body =
+        box ? DynamicBox(&world, Vec2(0.0f, 1.0f), 0.25f, 0.25f) : DynamicBall(&world, Vec2(0.0f, 1.0f), 0.25f);
     body->SetLinearVelocity(Vec2(0.0f, 9.0f));
     float highest = body->GetPosition().y;
     for (int32 i = 0; i < steps; ++i) {
@@ -86,7 +87,8 @@ TEST(OneSided, ChainIsSolidFromAboveOnlyAndSmoothAcrossVertices) {
     BodyDef bd;
     Body* ground = world.CreateBody(&bd);
     Vec2 points[6];
-    for (int i = 0; i < 6; ++i) points[i].Set(10.0f - 4.0f * float(i), 0.0f); // right to left: solid from above
+    for (int i = 0; i < 6; ++i)
+        points[i].Set(10.0f - 4.0f * float(i), 0.0f); // right to left: solid from above
     ChainShape chain;
     ASSERT_TRUE(chain.CreateChain(points, 6, Vec2(14.0f, 0.0f), Vec2(-14.0f, 0.0f)));
     EXPECT_TRUE(chain.m_oneSided);
@@ -107,8 +109,8 @@ TEST(OneSided, ChainIsSolidFromAboveOnlyAndSmoothAcrossVertices) {
         lowestSpeed = Min(lowestSpeed, slider->GetLinearVelocity().x);
         highestSlider = Max(highestSlider, slider->GetPosition().y);
     }
-    EXPECT_GT(lowestSpeed, 3.9f);            // never caught on a vertex
-    EXPECT_LT(highestSlider, 0.25f + 0.05f); // nor hopped
+    EXPECT_GT(lowestSpeed, 3.9f);                                  // never caught on a vertex
+    EXPECT_LT(highestSlider, 0.25f + 0.05f);                       // nor hopped
     EXPECT_NEAR(riser->GetPosition().y, 0.25f, 2.0f * linearSlop); // came up through, rests on top
 }
 

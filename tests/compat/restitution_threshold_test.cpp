@@ -64,16 +64,19 @@ TEST(RestitutionThreshold, TheRampBouncesTheBallsBelowTheImpactSpeedOnly) {
     ThresholdGround(&world, 100.0f); // high: the balls' thresholds decide
     const float thresholds[] = {0.5f, 2.0f, 4.0f, 8.0f, 12.0f};
     std::vector<Body*> balls;
-    for (int i = 0; i < 5; ++i) balls.push_back(ElasticBall(&world, -8.0f + 4.0f * float(i), thresholds[i]));
+    for (int i = 0; i < 5; ++i)
+        balls.push_back(ElasticBall(&world, -8.0f + 4.0f * float(i), thresholds[i]));
     const std::vector<float> rebound = Rebounds(&world, balls, 90);
-    for (int i = 0; i < 3; ++i) EXPECT_GT(rebound[static_cast<std::size_t>(i)], 0.8f * dropHeight) << thresholds[i];
-    for (int i = 3; i < 5; ++i) EXPECT_LT(rebound[static_cast<std::size_t>(i)], 0.05f) << thresholds[i];
+    for (int i = 0; i < 3; ++i)
+        EXPECT_GT(rebound[static_cast<std::size_t>(i)], 0.8f * dropHeight) << thresholds[i];
+    for (int i = 3; i < 5; ++i)
+        EXPECT_LT(rebound[static_cast<std::size_t>(i)], 0.05f) << thresholds[i];
 }
 
 TEST(RestitutionThreshold, TheLowerThresholdOfThePairWins) {
     World world(Vec2(0.0f, -10.0f));
-    ThresholdGround(&world, 2.0f);                       // the ground asks for bounces from 2 m/s
-    Body* ball = ElasticBall(&world, 0.0f, 100.0f);      // the ball never would
+    ThresholdGround(&world, 2.0f);                  // the ground asks for bounces from 2 m/s
+    Body* ball = ElasticBall(&world, 0.0f, 100.0f); // the ball never would
     float mixed = -1.0f;
     for (int32 i = 0; i < 40 && mixed < 0.0f; ++i) { // until the contact exists
         world.Step(timeStep, velocityIterations, positionIterations);

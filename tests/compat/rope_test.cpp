@@ -49,10 +49,12 @@ TEST(Rope24, AHangingChainKeepsItsLengthAndHangsBelowItsPin) {
     tuning.bendStiffness = 0.0f;
     Rope rope = MakeRope(Line(10, 1), tuning);
     ASSERT_EQ(rope.GetVertexCount(), 10);
-    for (int i = 0; i < 1200; ++i) rope.Step(dt, 20, Vec2(0.0f, 10.0f)); // 20 s: the swing dies out
+    for (int i = 0; i < 1200; ++i)
+        rope.Step(dt, 20, Vec2(0.0f, 10.0f)); // 20 s: the swing dies out
     const Vec2* p = rope.GetVertices();
     float worst = 0.0f;
-    for (int i = 0; i + 1 < 10; ++i) worst = Max(worst, Abs(Distance(p[i], p[i + 1]) - 0.5f));
+    for (int i = 0; i + 1 < 10; ++i)
+        worst = Max(worst, Abs(Distance(p[i], p[i + 1]) - 0.5f));
     EXPECT_LT(worst, 0.01f); // 2 % of a segment
     EXPECT_EQ(p[0].x, 0.0f);
     EXPECT_EQ(p[0].y, 10.0f);
@@ -84,20 +86,23 @@ TEST(Rope24, XpbdStretchRestsAtTheSpringsStaticStretch) {
     tuning.stretchDamping = 1.0f;
     tuning.bendStiffness = 0.0f;
     Rope rope = MakeRope(s, tuning, Vec2(0.0f, 0.0f));
-    for (int i = 0; i < 600; ++i) rope.Step(dt, 4, Vec2(0.0f, 0.0f));
+    for (int i = 0; i < 600; ++i)
+        rope.Step(dt, 4, Vec2(0.0f, 0.0f));
     const float k = std::pow(2.0f * pi * 2.0f, 2.0f);
     EXPECT_NEAR(Distance(rope.GetVertices()[1], rope.GetVertices()[2]) - 0.5f, 10.0f / k, 0.002f);
     // PBD at full stiffness barely stretches.
     tuning.stretchingModel = pbdStretchingModel;
     Rope stiff = MakeRope(s, tuning, Vec2(0.0f, 0.0f));
-    for (int i = 0; i < 600; ++i) stiff.Step(dt, 4, Vec2(0.0f, 0.0f));
+    for (int i = 0; i < 600; ++i)
+        stiff.Step(dt, 4, Vec2(0.0f, 0.0f));
     EXPECT_LT(Distance(stiff.GetVertices()[1], stiff.GetVertices()[2]) - 0.5f, 0.005f);
 }
 
 // A cantilever: two points pinned, eight free, horizontal under gravity. The tip's height after 3 s.
 float TipHeight(const RopeTuning& tuning) {
     Rope rope = MakeRope(Line(10, 2), tuning);
-    for (int i = 0; i < 180; ++i) rope.Step(dt, 30, Vec2(0.0f, 10.0f));
+    for (int i = 0; i < 180; ++i)
+        rope.Step(dt, 30, Vec2(0.0f, 10.0f));
     const float y = rope.GetVertices()[9].y;
     EXPECT_TRUE(std::isfinite(y));
     return y;
@@ -148,8 +153,10 @@ TEST(Rope24, DampingTakesTheMotionOut) {
     RopeTuning t;
     t.damping = 2.0f;
     Rope rope = MakeRope(Line(6, 1), t);
-    for (int i = 0; i < 900; ++i) rope.Step(dt, 10, Vec2(0.0f, 10.0f));
-    for (int i = 0; i < 6; ++i) EXPECT_LT(rope.GetVelocities()[i].Length(), 0.05f);
+    for (int i = 0; i < 900; ++i)
+        rope.Step(dt, 10, Vec2(0.0f, 10.0f));
+    for (int i = 0; i < 6; ++i)
+        EXPECT_LT(rope.GetVelocities()[i].Length(), 0.05f);
 }
 
 struct CountingDraw : Draw {

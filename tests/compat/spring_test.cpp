@@ -105,7 +105,7 @@ TEST(Spring24, MinLengthStopsTheCompression) {
 TEST(Spring24, WithoutStiffnessTheStopsMakeARope) {
     World world(Vec2(0.0f, -10.0f));
     const Spring s = MakeSpring(&world, 0.0f, 0.0f, 0.5f, 2.0f); // the bob starts 1 m down: 1 m of slack
-    StepFor(&world, 12);                                                 // 0.2 s of free fall: 0.5 g t^2
+    StepFor(&world, 12);                                         // 0.2 s of free fall: 0.5 g t^2
     EXPECT_NEAR(4.0f - s.bob->GetPosition().y, 0.5f * 10.0f * 0.04f, 0.01f);
     float longest = 0.0f;
     for (int32 i = 0; i < 600; ++i) {

@@ -43,8 +43,8 @@ inline constexpr Vec2 Vec2_zero{0.0f, 0.0f};
 
 /// The Box2D API level Tumble follows (b2_version): 2.4.1 names beside the book's 2.2 forms.
 struct Version {
-    int32 major; ///< significant changes
-    int32 minor; ///< incremental changes
+    int32 major;    ///< significant changes
+    int32 minor;    ///< incremental changes
     int32 revision; ///< bug fixes
 };
 inline constexpr Version version{2, 4, 1};
@@ -57,16 +57,6 @@ void Free(void* memory);
 
 /// The names Box2D leaves without a prefix, for `using namespace tumble::unprefixed;`.
 namespace unprefixed {
-using tumble::float32;
-using tumble::float64;
-using tumble::int16;
-using tumble::int32;
-using tumble::int64;
-using tumble::int8;
-using tumble::uint16;
-using tumble::uint32;
-using tumble::uint64;
-using tumble::uint8;
 using tumble::e_distanceJoint;
 using tumble::e_frictionJoint;
 using tumble::e_gearJoint;
@@ -79,6 +69,16 @@ using tumble::e_ropeJoint;
 using tumble::e_unknownJoint;
 using tumble::e_weldJoint;
 using tumble::e_wheelJoint;
+using tumble::float32;
+using tumble::float64;
+using tumble::int16;
+using tumble::int32;
+using tumble::int64;
+using tumble::int8;
+using tumble::uint16;
+using tumble::uint32;
+using tumble::uint64;
+using tumble::uint8;
 } // namespace unprefixed
 
 } // namespace tumble

@@ -28,14 +28,14 @@
 
 // Dynamics
 #include "tumble/body.h"
+#include "tumble/collision_statistics.h"
 #include "tumble/contact.h"
 #include "tumble/contact_manager.h"
 #include "tumble/fixed_step_driver.h"
-#include "tumble/rope.h"
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
+#include "tumble/rope.h"
 #include "tumble/time_step.h"
-#include "tumble/collision_statistics.h"
 #include "tumble/user_data.h"
 #include "tumble/world.h"
 #include "tumble/world_callbacks.h"

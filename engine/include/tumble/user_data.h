@@ -17,7 +17,7 @@ struct UserData {
     UserData() = default;
     /// From a pointer (the book's `userData = this`).
     UserData(const void* p) : pointer(reinterpret_cast<uintptr_t>(p)) {} // NOLINT: implicit on purpose
-    UserData(std::nullptr_t) {}                                           // NOLINT: implicit on purpose
+    UserData(std::nullptr_t) {}                                          // NOLINT: implicit on purpose
 
     /// To any object pointer (the book's `static_cast<T*>(GetUserData())`).
     template <typename T>

@@ -153,8 +153,8 @@ void Contact::Update(ContactListener* listener, float speculativeTime, Collision
 
     if (sensor) {
         // Sensors only detect overlap: no manifold, no response.
-        touching = TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB,
-                               statistics);
+        touching =
+            TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB, statistics);
         m_manifold.pointCount = 0;
         m_solverManifold.pointCount = 0;
     } else {

@@ -342,8 +342,10 @@ void World::SetRestitutionThreshold(float speed) {
     }
     m_restitutionThreshold = speed;
     for (Body* b = m_bodyList; b != nullptr; b = b->GetNext())
-        for (Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) f->SetRestitutionThreshold(speed);
-    for (Contact* c = GetContactList(); c != nullptr; c = c->GetNext()) c->ResetRestitutionThreshold();
+        for (Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext())
+            f->SetRestitutionThreshold(speed);
+    for (Contact* c = GetContactList(); c != nullptr; c = c->GetNext())
+        c->ResetRestitutionThreshold();
 }
 
 void World::ClearForces() {

@@ -136,7 +136,8 @@ void JointSolver::Prepare(DistanceJoint* j, StepContext* context) {
     const float crA = Cross(s->frameA, u);
     const float crB = Cross(s->frameB, u);
     s->axialMass = SafeInverse(s->mA + s->mB + s->iA * crA * crA + s->iB * crB * crB);
-    s->spring = JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
+    s->spring =
+        JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
     s->hasSpring = j->m_stiffness > 0.0f || j->m_frequencyHz > 0.0f;
     // Stops that leave no room make the rod rigid at its length, as in Box2D 2.4.
     s->hasStops = j->m_hasStops && j->m_minLength < j->m_maxLength;

@@ -95,8 +95,8 @@ void JointSolver::Prepare(MouseJoint* j, StepContext* context) {
     PrepareBase(s, a, b, Vec2(), j->m_localAnchorB);
     s->targetToB = b.center - j->m_targetA;
     // Box2D 2.4's stiffness acts on body B's mass.
-    s->spring = JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, SafeInverse(s->mB),
-                            context->h);
+    s->spring =
+        JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, SafeInverse(s->mB), context->h);
     s->angularDamping = std::pow(0.98f, 1.0f / float(context->subStepCount));
     j->m_impulse *= WarmStartScale(s, context);
 }

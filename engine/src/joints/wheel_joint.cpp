@@ -144,7 +144,8 @@ void JointSolver::Prepare(WheelJoint* j, StepContext* context) {
     const float a2 = Cross(s->frameB, s->axisA);
     s->axialMass = SafeInverse(s->mA + s->mB + s->iA * a1 * a1 + s->iB * a2 * a2);
     s->motorMass = SafeInverse(s->iA + s->iB);
-    s->spring = JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
+    s->spring =
+        JointSpring(j->m_stiffness, j->m_damping, j->m_frequencyHz, j->m_dampingRatio, s->axialMass, context->h);
     s->hasSpring = j->m_stiffness > 0.0f || j->m_frequencyHz > 0.0f;
     // Without a spring the limits leave the axle free between them; without either it is held rigid.
     s->axleHeld = s->hasSpring || !j->m_enableLimit;

@@ -40,8 +40,10 @@ Vec2 Perp(const Vec2& v) {
 }
 
 float WrapAngle(float a) {
-    while (a > pi) a -= 2.0f * pi;
-    while (a < -pi) a += 2.0f * pi;
+    while (a > pi)
+        a -= 2.0f * pi;
+    while (a < -pi)
+        a += 2.0f * pi;
     return a;
 }
 
@@ -190,14 +192,17 @@ void Rope::Reset(const Vec2& position) {
         m_p0[i] = m_p[i];
         m_v[i].SetZero();
     }
-    for (Stretch& s : m_stretch) s.lambda = 0.0f;
-    for (Bend& b : m_bend) b.lambda = 0.0f;
+    for (Stretch& s : m_stretch)
+        s.lambda = 0.0f;
+    for (Bend& b : m_bend)
+        b.lambda = 0.0f;
 }
 
 void Rope::Step(float timeStep, int32_t iterations, const Vec2& position) {
     if (m_p.empty()) return;
     if (!IsValid(timeStep) || timeStep < 0.0f || iterations < 0 || !position.IsValid()) {
-        TUMBLE_ERROR("Rope::Step", "time step %g (finite, >= 0), iterations %d (>= 0) and position (%g, %g) "
+        TUMBLE_ERROR("Rope::Step",
+                     "time step %g (finite, >= 0), iterations %d (>= 0) and position (%g, %g) "
                      "(finite); nothing done",
                      double(timeStep), int(iterations), double(position.x), double(position.y));
         return;
@@ -216,12 +221,15 @@ void Rope::Step(float timeStep, int32_t iterations, const Vec2& position) {
         }
     }
     if (!m_tuning.warmStart) {
-        for (Stretch& s : m_stretch) s.lambda = 0.0f;
-        for (Bend& b : m_bend) b.lambda = 0.0f;
+        for (Stretch& s : m_stretch)
+            s.lambda = 0.0f;
+        for (Bend& b : m_bend)
+            b.lambda = 0.0f;
     }
     if (m_tuning.bendingModel == springAngleBendingModel) ApplyBendSprings(dt);
 
-    for (std::size_t i = 0; i < m_p.size(); ++i) m_p[i] += dt * m_v[i];
+    for (std::size_t i = 0; i < m_p.size(); ++i)
+        m_p[i] += dt * m_v[i];
 
     for (int32_t it = 0; it < iterations; ++it) {
         switch (m_tuning.bendingModel) {
@@ -402,8 +410,8 @@ void Rope::SolveBendHeightPBD() {
         Vec2* p1 = &m_p[static_cast<std::size_t>(b.i1)];
         Vec2* p2 = &m_p[static_cast<std::size_t>(b.i2)];
         Vec2* p3 = &m_p[static_cast<std::size_t>(b.i3)];
-        SolveLinearCombination(p1, p2, p3, b.alpha1, -1.0f, b.alpha3, b.invMass1, b.invMass2, b.invMass3,
-                               b.restHeight, m_tuning.bendStiffness);
+        SolveLinearCombination(p1, p2, p3, b.alpha1, -1.0f, b.alpha3, b.invMass1, b.invMass2, b.invMass3, b.restHeight,
+                               m_tuning.bendStiffness);
     }
 }
 
@@ -424,8 +432,10 @@ void Rope::Draw(tumble::Draw* draw) const {
     const Color segment(0.4f, 0.5f, 0.7f);
     const Color pinned(0.7f, 0.2f, 0.4f);
     const Color loose(0.5f, 0.5f, 0.1f);
-    for (std::size_t i = 0; i + 1 < m_p.size(); ++i) draw->DrawSegment(m_p[i], m_p[i + 1], segment);
-    for (std::size_t i = 0; i < m_p.size(); ++i) draw->DrawPoint(m_p[i], 5.0f, m_invMass[i] > 0.0f ? loose : pinned);
+    for (std::size_t i = 0; i + 1 < m_p.size(); ++i)
+        draw->DrawSegment(m_p[i], m_p[i + 1], segment);
+    for (std::size_t i = 0; i < m_p.size(); ++i)
+        draw->DrawPoint(m_p[i], 5.0f, m_invMass[i] > 0.0f ? loose : pinned);
 }
 
 } // namespace tumble

@@ -21,11 +21,11 @@ struct StepContext {
     float dtRatio = 1.0f;     ///< dt / previous dt: rescales warm-start impulses when the step changes
     bool enableWarmStarting = true;
 
-    Softness jointSoftness;            ///< rigid joint rows (joint hertz 60, damping ratio 2 by default)
-    Softness contactSoftness;          ///< contacts between two movable bodies
-    Softness staticSoftness;           ///< contacts against a static body (stiffer: twice the hertz)
-    float maxContactPushSpeed = 3.0f;  ///< the fastest a contact pushes overlapping bodies apart (m/s)
-    float maxLinearSpeed = 0.0f;       ///< velocity cap, maxTranslation / dt (m/s)
+    Softness jointSoftness;           ///< rigid joint rows (joint hertz 60, damping ratio 2 by default)
+    Softness contactSoftness;         ///< contacts between two movable bodies
+    Softness staticSoftness;          ///< contacts against a static body (stiffer: twice the hertz)
+    float maxContactPushSpeed = 3.0f; ///< the fastest a contact pushes overlapping bodies apart (m/s)
+    float maxLinearSpeed = 0.0f;      ///< velocity cap, maxTranslation / dt (m/s)
 
     BodyState* states = nullptr; ///< awake bodies, indexed by solver index
     BodySim* sims = nullptr;     ///< parallel to states
