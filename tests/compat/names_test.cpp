@@ -1,6 +1,7 @@
 // The names a renamed Box2D program needs (box2d_compat.h, user_data.h): they exist, with Box2D's meaning.
 #include <cfloat>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -81,6 +82,13 @@ TEST(UserData, BothSpellingsReachTheSameValue) {
     body->SetUserData(nullptr);
     EXPECT_EQ(body->GetUserData(), nullptr);
     EXPECT_FALSE(body->GetUserData());
+    // Old code's NULL and 0 mean no data too.
+    BodyDef old;
+    old.userData = &actor;
+    old.userData = NULL;
+    EXPECT_EQ(old.userData.pointer, 0u);
+    old.userData = 0;
+    EXPECT_EQ(old.userData, nullptr);
 
     // Fixtures and joints alike.
     FixtureDef fd;

@@ -15,9 +15,8 @@ struct UserData {
     uintptr_t pointer = 0;
 
     UserData() = default;
-    /// From a pointer (the book's `userData = this`).
+    /// From a pointer (the book's `userData = this`; nullptr and NULL give 0).
     UserData(const void* p) : pointer(reinterpret_cast<uintptr_t>(p)) {} // NOLINT: implicit on purpose
-    UserData(std::nullptr_t) {}                                          // NOLINT: implicit on purpose
 
     /// To any object pointer (the book's `static_cast<T*>(GetUserData())`).
     template <typename T>
