@@ -63,6 +63,32 @@ TEST(OneSided, ATwoSidedEdgeStopsItUnderneath) {
     EXPECT_LT(ball.finalY, 3.0f);
 }
 
+// The narrow phase itself: overlapping shapes get a manifold only when their centre is in front.
+TEST(OneSided, ManifoldsOnlyInFront) {
+    EdgeShape edge;
+    edge.SetOneSided(Vec2(3.0f, 0.0f), Vec2(2.0f, 0.0f), Vec2(-2.0f, 0.0f), Vec2(-3.0f, 0.0f)); // front: y > 0
+    Transform identity;
+    identity.SetIdentity();
+    CircleShape circle;
+    circle.m_radius = 0.5f;
+    PolygonShape box;
+    box.SetAsBox(0.5f, 0.5f);
+    Manifold m;
+    for (const float y : {0.4f, -0.4f}) {
+        Transform xf;
+        xf.Set(Vec2(0.0f, y), 0.0f);
+        CollideEdgeAndCircle(&m, &edge, identity, &circle, xf);
+        EXPECT_EQ(m.pointCount, y > 0.0f ? 1 : 0) << y;
+        CollideEdgeAndPolygon(&m, &edge, identity, &box, xf);
+        EXPECT_EQ(m.pointCount, y > 0.0f ? 2 : 0) << y;
+    }
+    edge.SetTwoSided(Vec2(2.0f, 0.0f), Vec2(-2.0f, 0.0f));
+    Transform below;
+    below.Set(Vec2(0.0f, -0.4f), 0.0f);
+    CollideEdgeAndCircle(&m, &edge, identity, &circle, below);
+    EXPECT_EQ(m.pointCount, 1);
+}
+
 TEST(OneSided, RaysHitOnlyTheFront) {
     EdgeShape edge;
     edge.SetOneSided(Vec2(3.0f, 0.0f), Vec2(2.0f, 0.0f), Vec2(-2.0f, 0.0f), Vec2(-3.0f, 0.0f));
