@@ -4,6 +4,7 @@
 // Common
 #include "tumble/aabb.h"
 #include "tumble/block_allocator.h"
+#include "tumble/box2d_compat.h"
 #include "tumble/draw.h"
 #include "tumble/error.h"
 #include "tumble/growable_stack.h"
@@ -27,12 +28,15 @@
 
 // Dynamics
 #include "tumble/body.h"
+#include "tumble/collision_statistics.h"
 #include "tumble/contact.h"
 #include "tumble/contact_manager.h"
 #include "tumble/fixed_step_driver.h"
 #include "tumble/fixture.h"
 #include "tumble/joint.h"
+#include "tumble/rope.h"
 #include "tumble/time_step.h"
+#include "tumble/user_data.h"
 #include "tumble/world.h"
 #include "tumble/world_callbacks.h"
 

@@ -103,7 +103,9 @@ class World {
     /// The softness of rigid joint rows: stiffness (Hz, default 60) and damping ratio (default 2). Joints with a
     /// spring (frequencyHz > 0) use their own.
     void SetJointTuning(float hertz, float dampingRatio);
-    /// Approach speed below which collisions do not bounce (m/s, default 1). Must be finite and >= 0.
+    /// Approach speed below which collisions do not bounce (m/s, default 1): sets the threshold of every fixture in
+    /// the world and of their contacts (Box2D 2.2's b2_velocityThreshold as a setting). Fixtures created later take
+    /// FixtureDef::restitutionThreshold. Must be finite and >= 0.
     void SetRestitutionThreshold(float speed);
     float GetRestitutionThreshold() const { return m_restitutionThreshold; }
     /// Diagnostics: solve contacts with the portable lane code instead of the SSE2 / AVX2 intrinsics. The same
@@ -126,6 +128,10 @@ class World {
     const ContactManager& GetContactManager() const { return m_contactManager; }
     /// Timings of the last Step.
     const Profile& GetProfile() const { return m_profile; }
+    /// This world's distance and time-of-impact counters since creation or the last reset (Box2D 2.4's
+    /// b2_gjkCalls ... b2_toiRootMaxIters, which 2.4 keeps in globals).
+    const CollisionStatistics& GetStatistics() const { return m_contactManager.m_statistics; }
+    void ResetStatistics() { m_contactManager.m_statistics = CollisionStatistics{}; }
 
     /// Appends a human-readable description of the whole world state (bodies, fixtures, shapes, joints) to out,
     /// for bug reports. The engine does no I/O: print or save the string yourself.

@@ -96,6 +96,11 @@ void Contact::ResetRestitution() {
     m_restitution = MixRestitution(m_fixtureA->m_restitution, m_fixtureB->m_restitution);
 }
 
+void Contact::ResetRestitutionThreshold() {
+    m_restitutionThreshold =
+        MixRestitutionThreshold(m_fixtureA->m_restitutionThreshold, m_fixtureB->m_restitutionThreshold);
+}
+
 Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, int32_t indexB,
                          BlockAllocator* allocator) {
     const Shape::Type typeA = fixtureA->GetType();
@@ -124,6 +129,8 @@ Contact* Contact::Create(Fixture* fixtureA, int32_t indexA, Fixture* fixtureB, i
     c->m_manifold.pointCount = 0;
     c->m_friction = MixFriction(fixtureA->m_friction, fixtureB->m_friction);
     c->m_restitution = MixRestitution(fixtureA->m_restitution, fixtureB->m_restitution);
+    c->m_restitutionThreshold =
+        MixRestitutionThreshold(fixtureA->m_restitutionThreshold, fixtureB->m_restitutionThreshold);
     return c;
 }
 
@@ -137,7 +144,7 @@ void Contact::Destroy(Contact* contact, BlockAllocator* allocator) {
     allocator->Free(contact, static_cast<int32_t>(sizeof(Contact)));
 }
 
-void Contact::Update(ContactListener* listener, float speculativeTime) {
+void Contact::Update(ContactListener* listener, float speculativeTime, CollisionStatistics* statistics) {
     const Manifold oldManifold = m_manifold;
 
     // Re-enable every step: PreSolve may disable it for this step only.
@@ -153,7 +160,8 @@ void Contact::Update(ContactListener* listener, float speculativeTime) {
 
     if (sensor) {
         // Sensors only detect overlap: no manifold, no response.
-        touching = TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB);
+        touching =
+            TestOverlap(m_fixtureA->GetShape(), m_indexA, m_fixtureB->GetShape(), m_indexB, xfA, xfB, statistics);
         m_manifold.pointCount = 0;
         m_solverManifold.pointCount = 0;
     } else {

@@ -12,13 +12,15 @@
 //     the relax pass (0, 1, 0), so that position error is pushed out without adding energy;
 //   * springs (frequencyHz > 0): the user's softness in both passes;
 //   * one-sided limits on C >= 0: speculative while not reached (bias = C / h, rigid: the row only stops the
-//     approach that would cross it within the substep), soft while violated; accumulated impulse >= 0.
+//     approach that would cross it within the substep); while violated, rigid with a Baumgarte bias when solving
+//     with bias, rigid and unbiased relaxing; accumulated impulse >= 0.
 // Motors and friction rows have no bias; their accumulated impulse is clamped to +/- max force * h.
 // The parts: BodyPair (the two states), the point part (2 rows, PointMass), the angle part (K = iA + iB), the
 // axis part (one row along n), the row scales and the clamped accumulation. Inline and allocation-free.
 #pragma once
 
 #include <cfloat>
+#include <cmath>
 
 #include "../solver/body_state.h"
 #include "../solver/step_context.h"
@@ -125,6 +127,22 @@ inline float SafeInverse(float k) {
     return k > 0.0f ? 1.0f / k : 0.0f;
 }
 
+/// A spring given by stiffness k (N/m or N m/rad) and damping c (N s/m or N m s/rad), Box2D 2.4's form, on a row
+/// of effective mass m (kg or kg m^2), as the soft step's frequency and ratio: omega = sqrt(k / m),
+/// zeta = c / (2 m omega). Rigid (the zero softness) without stiffness or mass.
+inline Softness StiffnessSoftness(float k, float c, float m, float h) {
+    if (k <= 0.0f || m <= 0.0f) return Softness{};
+    const float omega = std::sqrt(k / m);
+    return MakeSoft(omega / (2.0f * pi), c / (2.0f * m * omega), h);
+}
+/// A joint's spring: Box2D 2.4's stiffness / damping when stiffness > 0, else the book's frequencyHz /
+/// dampingRatio (0 Hz: no spring).
+inline Softness JointSpring(float stiffness, float damping, float frequencyHz, float dampingRatio, float mass,
+                            float h) {
+    if (stiffness > 0.0f) return StiffnessSoftness(stiffness, damping, mass, h);
+    return MakeSoft(frequencyHz, dampingRatio, h);
+}
+
 /// How one row is solved in this pass (see the top of this file).
 struct RowScales {
     float bias = 0.0f;         ///< velocity bias (m/s or rad/s)
@@ -141,10 +159,18 @@ inline RowScales RigidRow(float C, const Softness& soft, bool useBias) {
 inline RowScales SpringRow(float C, const Softness& spring) {
     return RowScales{spring.biasRate * C, spring.massScale, spring.impulseScale};
 }
-/// A one-sided row that wants C >= 0: speculative while C > 0, soft when violated (with bias), rigid relaxing.
-inline RowScales LimitRow(float C, const Softness& soft, bool useBias, float inv_h) {
+/// A one-sided row that wants C >= 0: speculative while C > 0. Violated, it is rigid with a Baumgarte bias,
+/// bias = max(baumgarte C, -maxCorrection) / h, when solving with bias, and rigid without bias relaxing. Not soft:
+/// a soft row leaks impulseScale of its accumulated impulse each iteration, so a steady load (a motor, or a gear,
+/// pushing into the stop) leaves a steady error of load / (m omega^2) -- a motor plank 2.5 mrad past its limit, a
+/// geared slider 5.7 mm through its stop (Box2D 2.4.1's position phase: 0.17 mrad and 0). A rigid row has no leak:
+/// the error decays by (1 - baumgarte) per substep whatever the load, and the relax pass removes the velocity
+/// the bias added. maxCorrection (m or rad) caps the push of a deep violation, as Box2D 2.4's
+/// maxLinearCorrection / maxAngularCorrection do.
+inline RowScales LimitRow(float C, bool useBias, float inv_h, float maxCorrection) {
     if (C > 0.0f) return RowScales{C * inv_h, 1.0f, 0.0f};
-    return RigidRow(C, soft, useBias);
+    if (!useBias) return RowScales{};
+    return RowScales{Max(baumgarte * C, -maxCorrection) * inv_h, 1.0f, 0.0f};
 }
 
 /// The impulse of a one-row constraint of effective mass `mass` (1 / K).

@@ -116,21 +116,21 @@ void PrismaticJoint::SetLimits(float lower, float upper) {
         m_upperImpulse = 0.0f;
     }
 }
+// The motor setters wake the bodies only when the value changes (Box2D 2.4).
 void PrismaticJoint::EnableMotor(bool flag) {
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (flag == m_enableMotor) return;
+    WakeBodies();
     m_enableMotor = flag;
 }
 void PrismaticJoint::SetMotorSpeed(float speed) {
-    if (!CheckFinite("PrismaticJoint::SetMotorSpeed", "motorSpeed", speed)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckFinite("PrismaticJoint::SetMotorSpeed", "motorSpeed", speed) || speed == m_motorSpeed) return;
+    WakeBodies();
     m_motorSpeed = speed;
 }
 void PrismaticJoint::SetMaxMotorForce(float force) {
-    if (!CheckNonNegative("PrismaticJoint::SetMaxMotorForce", "maxMotorForce", force)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckNonNegative("PrismaticJoint::SetMaxMotorForce", "maxMotorForce", force) || force == m_maxMotorForce)
+        return;
+    WakeBodies();
     m_maxMotorForce = force;
 }
 
@@ -214,13 +214,13 @@ void JointSolver::Solve(PrismaticJoint* j, StepContext* context, bool useBias) {
     if (j->m_enableLimit) {
         {
             const RowScales r =
-                LimitRow(translation - j->m_lowerTranslation, context->jointSoftness, useBias, context->inv_h);
+                LimitRow(translation - j->m_lowerTranslation, useBias, context->inv_h, maxLinearCorrection);
             const float lower = RowImpulse(s.axialMass, axial.Velocity(p), r, j->m_lowerImpulse);
             axial.Apply(p, ClampPositive(&j->m_lowerImpulse, lower));
         }
         {
             const RowScales r =
-                LimitRow(j->m_upperTranslation - translation, context->jointSoftness, useBias, context->inv_h);
+                LimitRow(j->m_upperTranslation - translation, useBias, context->inv_h, maxLinearCorrection);
             const float upper = RowImpulse(s.axialMass, -axial.Velocity(p), r, j->m_upperImpulse);
             axial.Apply(p, -ClampPositive(&j->m_upperImpulse, upper));
         }

@@ -96,21 +96,22 @@ void RevoluteJoint::SetLimits(float lower, float upper) {
         m_upperAngle = upper;
     }
 }
+// The motor setters wake the bodies only when the value changes (Box2D 2.4), so that a game setting the motor
+// every step still lets the bodies sleep.
 void RevoluteJoint::EnableMotor(bool flag) {
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (flag == m_enableMotor) return;
+    WakeBodies();
     m_enableMotor = flag;
 }
 void RevoluteJoint::SetMotorSpeed(float speed) {
-    if (!CheckFinite("RevoluteJoint::SetMotorSpeed", "motorSpeed", speed)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckFinite("RevoluteJoint::SetMotorSpeed", "motorSpeed", speed) || speed == m_motorSpeed) return;
+    WakeBodies();
     m_motorSpeed = speed;
 }
 void RevoluteJoint::SetMaxMotorTorque(float torque) {
-    if (!CheckNonNegative("RevoluteJoint::SetMaxMotorTorque", "maxMotorTorque", torque)) return;
-    m_bodyA->SetAwake(true);
-    m_bodyB->SetAwake(true);
+    if (!CheckNonNegative("RevoluteJoint::SetMaxMotorTorque", "maxMotorTorque", torque) || torque == m_maxMotorTorque)
+        return;
+    WakeBodies();
     m_maxMotorTorque = torque;
 }
 
@@ -173,12 +174,12 @@ void JointSolver::Solve(RevoluteJoint* j, StepContext* context, bool useBias) {
     if (j->m_enableLimit && !fixedRotation) {
         const float angle = s.deltaAngle + p.DeltaAngle();
         {
-            const RowScales r = LimitRow(angle - j->m_lowerAngle, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(angle - j->m_lowerAngle, useBias, context->inv_h, maxAngularCorrection);
             const float lower = RowImpulse(s.axialMass, p.B->w - p.A->w, r, j->m_lowerImpulse);
             p.ApplyAngular(ClampPositive(&j->m_lowerImpulse, lower));
         }
         {
-            const RowScales r = LimitRow(j->m_upperAngle - angle, context->jointSoftness, useBias, context->inv_h);
+            const RowScales r = LimitRow(j->m_upperAngle - angle, useBias, context->inv_h, maxAngularCorrection);
             const float upper = RowImpulse(s.axialMass, p.A->w - p.B->w, r, j->m_upperImpulse);
             p.ApplyAngular(-ClampPositive(&j->m_upperImpulse, upper));
         }
