@@ -109,7 +109,7 @@ class World {
     void SetRestitutionThreshold(float speed);
     float GetRestitutionThreshold() const { return m_restitutionThreshold; }
     /// Diagnostics: solve contacts with the portable lane code instead of the SSE2 / AVX2 intrinsics. The same
-    /// arithmetic: at width 4 it gives the same bits, only slower. For tests and comparisons.
+    /// arithmetic at the same width: it gives the same bits, only slower. For tests and comparisons.
     void SetPortableLanes(bool flag) { m_portableLanes = flag; }
     bool GetPortableLanes() const { return m_portableLanes; }
 

@@ -10,7 +10,6 @@ namespace {
 class NewtonsCradle : public Sample {
   public:
     explicit NewtonsCradle(const SampleContext& context) : Sample(context) {
-        m_world->SetRestitutionThreshold(0.01f); // slow impacts bounce too: a cradle is all slow impacts
         CreateStaticEdge(Vec2(-40.0f, 0.0f), Vec2(40.0f, 0.0f));
         const float radius = 0.5f, length = 6.0f, top = 12.0f;
         for (int i = 0; i < 5; ++i) {
@@ -29,6 +28,9 @@ class NewtonsCradle : public Sample {
             m_world->CreateJoint(&dd);
             m_balls[i] = ball;
         }
+        // Slow impacts bounce too: a cradle is all slow impacts. After the balls exist: the world's threshold is
+        // given to the fixtures it has (a fixture's own comes from its FixtureDef).
+        m_world->SetRestitutionThreshold(0.01f);
         m_camera.centre.Set(0.0f, 9.0f);
         m_camera.zoom = 36.0f;
         m_text = {"five balls of restitution 1 on rigid distance joints"};
