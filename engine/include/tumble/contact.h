@@ -107,8 +107,10 @@ class Contact {
         e_enabledFlag = 0x0004,  // PreSolve did not disable it
         e_filterFlag = 0x0008,   // re-run the contact filter (SetFilterData)
         e_bulletHitFlag = 0x0010,
-        e_toiFlag = 0x0020,    // m_toi is valid for this step
-        e_sensorFlag = 0x0040, // one fixture is a sensor (kept here so the solver does not chase the fixtures)
+        e_toiFlag = 0x0020,          // m_toi is valid for this step
+        e_sensorFlag = 0x0040,       // one fixture is a sensor (kept here so the solver does not chase the fixtures)
+        e_solverPointsFlag = 0x0080, // the solver's manifold has points (here, in the first cache line, for the
+                                     // island search, which skips the many contacts that have none)
     };
 
     /// Creates the contact for a pair, swapping the fixtures into the order the shape-pair table wants; nullptr
@@ -125,15 +127,18 @@ class Contact {
     /// overlap tests count into *statistics.
     void Update(ContactListener* listener, float speculativeTime, CollisionStatistics* statistics);
 
+    // What the contact list's walk and the island search read of every contact comes first, in one cache line:
+    // the flags, the bodies (the fixtures' own, kept here for fewer pointer hops) and the links.
     uint32_t m_flags = 0;
+    Body* m_bodyA = nullptr;
+    Body* m_bodyB = nullptr;
     Contact* m_prev = nullptr;
     Contact* m_next = nullptr;
     ContactEdge m_nodeA;
     ContactEdge m_nodeB;
     Fixture* m_fixtureA = nullptr;
     Fixture* m_fixtureB = nullptr;
-    Body* m_bodyA = nullptr; // the fixtures' bodies, shapes and shape radii, kept here for the narrow phase and the
-    Body* m_bodyB = nullptr; // solver (fewer pointer hops)
+    // The shapes and their radii, for the narrow phase and the solver.
     const Shape* m_shapeA = nullptr;
     const Shape* m_shapeB = nullptr;
     float m_radiusA = 0.0f;

@@ -227,6 +227,10 @@ void Contact::Update(ContactListener* listener, float speculativeTime, Collision
         m_flags |= e_sensorFlag;
     else
         m_flags &= ~e_sensorFlag;
+    if (m_solverManifold.pointCount > 0)
+        m_flags |= e_solverPointsFlag;
+    else
+        m_flags &= ~e_solverPointsFlag;
 
     if (listener != nullptr) {
         if (!wasTouching && touching) listener->BeginContact(this);

@@ -126,10 +126,12 @@ void WorldSolver::BuildIslands(World* world, const StepContext& context) {
 
             for (ContactEdge* ce = b->m_contactList; ce != nullptr; ce = ce->next) {
                 Contact* contact = ce->contact;
-                if ((contact->m_flags & Contact::e_islandFlag) != 0) continue;
+                // One test of the flags (the contact's first cache line): in the island already, disabled, a
+                // sensor, or no points at all (the most common: boxes that only overlap fattened).
+                constexpr uint32_t wanted = Contact::e_enabledFlag | Contact::e_solverPointsFlag;
+                constexpr uint32_t mask = wanted | Contact::e_islandFlag | Contact::e_sensorFlag;
+                if ((contact->m_flags & mask) != wanted) continue;
                 // Speculative points are solved too, but only touching contacts join islands (and wake).
-                if (!contact->IsEnabled() || contact->m_solverManifold.pointCount == 0) continue;
-                if ((contact->m_flags & Contact::e_sensorFlag) != 0) continue;
                 s.contacts.push_back(contact);
                 contact->m_flags |= Contact::e_islandFlag;
                 Body* other = ce->other;
