@@ -120,6 +120,24 @@ inline WideBody<simd::FloatW8Avx> Gather<simd::FloatW8Avx>(const BodyState* stat
 }
 #endif
 
+/// The velocity of B's anchor relative to A's, lane by lane.
+template <typename W>
+inline void RelativeVelocity(const WideBody<W>& A, const WideBody<W>& B, const WidePoint<W>& p, W* dvx, W* dvy) {
+    *dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
+    *dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+}
+
+/// Applies the impulse (Px, Py) at a point's anchors: minus to A, plus to B.
+template <typename W>
+inline void ApplyImpulse(const WideContact<W>& c, const WidePoint<W>& p, W Px, W Py, WideBody<W>* A, WideBody<W>* B) {
+    A->vx = A->vx - c.invMassA * Px;
+    A->vy = A->vy - c.invMassA * Py;
+    A->w = A->w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
+    B->vx = B->vx + c.invMassB * Px;
+    B->vy = B->vy + c.invMassB * Py;
+    B->w = B->w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+}
+
 template <typename W>
 struct Lanes {
     alignas(32) float f[W::width];
@@ -224,12 +242,7 @@ void WideContactSolver<W>::WarmStart(StepContext* context, WideContact<W>* conta
             const WidePoint<W>& p = c.points[j];
             const W Px = p.normalImpulse * c.normalX + p.tangentImpulse * tx;
             const W Py = p.normalImpulse * c.normalY + p.tangentImpulse * ty;
-            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
-            A.vx = A.vx - c.invMassA * Px;
-            A.vy = A.vy - c.invMassA * Py;
-            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
-            B.vx = B.vx + c.invMassB * Px;
-            B.vy = B.vy + c.invMassB * Py;
+            ApplyImpulse(c, p, Px, Py, &A, &B);
         }
         Scatter<W>(states, c.indexA, A);
         Scatter<W>(states, c.indexB, B);
@@ -274,8 +287,8 @@ void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts,
                 massScale = one;
                 impulseScale = zero;
             }
-            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
-            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            W dvx, dvy;
+            RelativeVelocity(A, B, p, &dvx, &dvy);
             const W vn = dvx * nx + dvy * ny;
             if (useBias) p.relativeVelocity = Min(p.relativeVelocity, vn);
             W impulse = zero - p.normalMass * massScale * (vn + bias) - impulseScale * p.normalImpulse;
@@ -283,20 +296,15 @@ void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts,
             impulse = newImpulse - p.normalImpulse;
             p.normalImpulse = newImpulse;
             const W Px = impulse * nx, Py = impulse * ny;
-            A.vx = A.vx - c.invMassA * Px;
-            A.vy = A.vy - c.invMassA * Py;
-            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
-            B.vx = B.vx + c.invMassB * Px;
-            B.vy = B.vy + c.invMassB * Py;
-            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+            ApplyImpulse(c, p, Px, Py, &A, &B);
         }
 
         const W tx = ny;
         const W ty = zero - nx;
         for (int j = 0; j < 2; ++j) {
             WidePoint<W>& p = c.points[j];
-            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
-            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            W dvx, dvy;
+            RelativeVelocity(A, B, p, &dvx, &dvy);
             const W vt = dvx * tx + dvy * ty - c.tangentSpeed;
             W impulse = zero - p.tangentMass * vt;
             const W maxFriction = c.friction * p.normalImpulse;
@@ -304,12 +312,7 @@ void WideContactSolver<W>::Solve(StepContext* context, WideContact<W>* contacts,
             impulse = newImpulse - p.tangentImpulse;
             p.tangentImpulse = newImpulse;
             const W Px = impulse * tx, Py = impulse * ty;
-            A.vx = A.vx - c.invMassA * Px;
-            A.vy = A.vy - c.invMassA * Py;
-            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
-            B.vx = B.vx + c.invMassB * Px;
-            B.vy = B.vy + c.invMassB * Py;
-            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+            ApplyImpulse(c, p, Px, Py, &A, &B);
         }
 
         if (!useBias) {
@@ -341,8 +344,8 @@ void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* con
             const W fast = Select(GreaterThan(c.restitutionThreshold, p.relativeVelocity), one, zero);
             const W pushed = Select(GreaterThan(p.totalNormalImpulse, zero), fast, zero);
             const W apply = GreaterThan(Select(bouncy, pushed, zero), zero);
-            const W dvx = B.vx - B.w * p.anchorBy - A.vx + A.w * p.anchorAy;
-            const W dvy = B.vy + B.w * p.anchorBx - A.vy - A.w * p.anchorAx;
+            W dvx, dvy;
+            RelativeVelocity(A, B, p, &dvx, &dvy);
             const W vn = dvx * nx + dvy * ny;
             W impulse = Select(apply, zero - p.normalMass * (vn + c.restitution * p.relativeVelocity), zero);
             const W newImpulse = Max(p.normalImpulse + impulse, zero);
@@ -350,12 +353,7 @@ void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* con
             p.normalImpulse = newImpulse;
             p.totalNormalImpulse = p.totalNormalImpulse + impulse;
             const W Px = impulse * nx, Py = impulse * ny;
-            A.vx = A.vx - c.invMassA * Px;
-            A.vy = A.vy - c.invMassA * Py;
-            A.w = A.w - c.invIA * (p.anchorAx * Py - p.anchorAy * Px);
-            B.vx = B.vx + c.invMassB * Px;
-            B.vy = B.vy + c.invMassB * Py;
-            B.w = B.w + c.invIB * (p.anchorBx * Py - p.anchorBy * Px);
+            ApplyImpulse(c, p, Px, Py, &A, &B);
         }
         Scatter<W>(states, c.indexA, A);
         Scatter<W>(states, c.indexB, B);
