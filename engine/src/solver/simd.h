@@ -4,9 +4,8 @@
 //   FloatW8Avx  8 lanes of AVX2 (CMake option TUMBLE_AVX2),
 //   FloatWLanes<N> N lanes written as plain float arrays (every other target, and the reference).
 // Every operation is one IEEE single-precision operation per lane, with no fused multiply-add, so a scene gives
-// the same bits with FloatW4Sse and FloatWLanes<4>, FloatW8Avx and FloatWLanes<8>. The lane width itself changes
-// nothing (a colour's constraints share no dynamic body, so their packing does not matter), but an engine built
-// with -mavx2 does not give the SSE2 build's bits (docs/dynamics.md).
+// the same bits with FloatW4Sse and FloatWLanes<4>, FloatW8Avx and FloatWLanes<8>. The lane width changes nothing
+// either: a colour's constraints share no dynamic body, so their packing does not matter (docs/dynamics.md).
 #pragma once
 
 #include <cstddef>
