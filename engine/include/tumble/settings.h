@@ -22,9 +22,9 @@ inline constexpr int32_t maxPolygonVertices = 8;
 /// Fat AABBs in the dynamic tree are this much larger than the shape on each side (m), so that a small
 /// motion does not move the proxy.
 inline constexpr float aabbExtension = 0.1f;
-/// A moving proxy's fat AABB is stretched along its displacement by this multiple, predicting motion (Box2D 2.4:
-/// 4; 2 measured faster, docs/dynamic-tree.md).
-inline constexpr float aabbMultiplier = 2.0f;
+/// A moving proxy's fat AABB is stretched along its last step's displacement by this multiple, predicting the
+/// next step's motion (Box2D 2.4: 4, over the step's swept box; docs/dynamic-tree.md has the measurements).
+inline constexpr float aabbMultiplier = 1.0f;
 /// The collision and constraint tolerance (m): contacts may overlap this much, so that they persist.
 inline constexpr float linearSlop = 0.005f;
 /// The angular tolerance (rad).

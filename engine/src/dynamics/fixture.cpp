@@ -88,13 +88,13 @@ void Fixture::DestroyProxies(BroadPhase* broadPhase) {
 
 namespace {
 
-// A proxy's box over the sweep of the step, so that fast bodies find their pairs, and how far its centre moved.
-Vec2 SweptBox(const Shape* shape, FixtureProxy* proxy, const Transform& xf1, const Transform& xf2) {
-    AABB aabb1, aabb2;
-    shape->ComputeAABB(&aabb1, xf1, proxy->childIndex);
-    shape->ComputeAABB(&aabb2, xf2, proxy->childIndex);
-    proxy->aabb.Combine(aabb1, aabb2);
-    return aabb2.GetCenter() - aabb1.GetCenter();
+// A proxy's box where the step left the shape, and how far the body's origin moved in the step: the tree
+// stretches the fat box forward by it (the next step's motion, predicted). The box of where the shape was is
+// not included: it predicts nothing, and fast bodies in a moving pile overlapped many neighbours they never
+// reached with it (docs/dynamic-tree.md). The continuous pass queries each body's whole sweep itself.
+Vec2 EndBox(const Shape* shape, FixtureProxy* proxy, const Transform& xf1, const Transform& xf2) {
+    shape->ComputeAABB(&proxy->aabb, xf2, proxy->childIndex);
+    return xf2.p - xf1.p;
 }
 
 } // namespace
@@ -102,7 +102,7 @@ Vec2 SweptBox(const Shape* shape, FixtureProxy* proxy, const Transform& xf1, con
 void Fixture::Synchronize(BroadPhase* broadPhase, const Transform& xf1, const Transform& xf2) {
     for (int32_t i = 0; i < m_proxyCount; ++i) {
         FixtureProxy* proxy = m_proxies + i;
-        const Vec2 displacement = SweptBox(m_shape, proxy, xf1, xf2);
+        const Vec2 displacement = EndBox(m_shape, proxy, xf1, xf2);
         broadPhase->MoveProxy(proxy->proxyId, proxy->aabb, displacement);
     }
 }
@@ -111,7 +111,7 @@ bool Fixture::UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf
     bool leaves = false;
     for (int32_t i = 0; i < m_proxyCount; ++i) {
         FixtureProxy* proxy = m_proxies + i;
-        const Vec2 displacement = SweptBox(m_shape, proxy, xf1, xf2);
+        const Vec2 displacement = EndBox(m_shape, proxy, xf1, xf2);
         leaves = leaves || broadPhase.GetTree().WouldMove(proxy->proxyId, proxy->aabb, displacement);
     }
     return leaves;
