@@ -6,6 +6,11 @@
 #include "tumble/collision.h"
 #include "tumble/polygon_shape.h"
 
+#if defined(__SSE2__) || defined(_M_X64)
+#define TUMBLE_HAVE_SSE2 1
+#include <emmintrin.h>
+#endif
+
 namespace tumble {
 
 namespace {
@@ -13,6 +18,11 @@ namespace {
 // The largest separation of poly2 from the face planes of poly1, and which face gives it. Stops at the first face
 // that separates by more than `enough`: the caller only needs to know that the polygons are apart, and most
 // contacts of the broad phase's fat boxes are (a drum's or a pile's neighbours).
+//
+// With SSE2 (and WebAssembly SIMD128) the distances of poly2's vertices from one face are found four at a time. Each
+// lane computes n.x * (v2.x - v1.x) + n.y * (v2.y - v1.y), the scalar loop's Dot(n, v2 - v1) operation for
+// operation, and a minimum does not depend on the order it is taken in, so both give the same bits (lanes with
+// no vertex repeat vertex 0, which changes no minimum).
 float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Transform& xf1, const PolygonShape* poly2,
                         const Transform& xf2, float enough) {
     const int32_t count1 = poly1->m_count;
@@ -23,16 +33,51 @@ float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Tra
     // Work in poly2's frame so its vertices need no transform.
     const Transform xf = MulT(xf2, xf1);
 
+#if TUMBLE_HAVE_SSE2
+    __m128 x0, y0, x1, y1;
+    if (count2 == 4) {
+        // A box, the common case: its vertices' x and y straight from the (x, y) pairs.
+        const __m128 a = _mm_loadu_ps(&v2s[0].x), b = _mm_loadu_ps(&v2s[2].x);
+        x0 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
+        y0 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
+        x1 = x0;
+        y1 = y0;
+    } else {
+        alignas(16) float xs[maxPolygonVertices], ys[maxPolygonVertices];
+        for (int32_t j = 0; j < maxPolygonVertices; ++j) {
+            const Vec2& v = v2s[j < count2 ? j : 0];
+            xs[j] = v.x;
+            ys[j] = v.y;
+        }
+        x0 = _mm_load_ps(xs);
+        y0 = _mm_load_ps(ys);
+        x1 = _mm_load_ps(xs + 4);
+        y1 = _mm_load_ps(ys + 4);
+    }
+    static_assert(maxPolygonVertices == 8, "two quads of vertices");
+#endif
+
     int32_t bestIndex = 0;
     float maxSeparation = -3.4028235e38f;
     for (int32_t i = 0; i < count1; ++i) {
         const Vec2 n = Mul(xf.q, n1s[i]);
         const Vec2 v1 = Mul(xf, v1s[i]);
+#if TUMBLE_HAVE_SSE2
+        const __m128 nx = _mm_set1_ps(n.x), ny = _mm_set1_ps(n.y);
+        const __m128 px = _mm_set1_ps(v1.x), py = _mm_set1_ps(v1.y);
+        __m128 d = _mm_add_ps(_mm_mul_ps(nx, _mm_sub_ps(x0, px)), _mm_mul_ps(ny, _mm_sub_ps(y0, py)));
+        if (count2 > 4)
+            d = _mm_min_ps(d, _mm_add_ps(_mm_mul_ps(nx, _mm_sub_ps(x1, px)), _mm_mul_ps(ny, _mm_sub_ps(y1, py))));
+        d = _mm_min_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(1, 0, 3, 2)));
+        d = _mm_min_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(2, 3, 0, 1)));
+        const float si = _mm_cvtss_f32(d);
+#else
         float si = 3.4028235e38f;
         for (int32_t j = 0; j < count2; ++j) {
             const float sij = Dot(n, v2s[j] - v1);
             if (sij < si) si = sij;
         }
+#endif
         if (si > maxSeparation) {
             maxSeparation = si;
             bestIndex = i;
