@@ -193,4 +193,72 @@ TEST(CollidePolygons, RandomPolygonsAgreeWithGJKOnWhetherTheyTouch) {
     EXPECT_GT(touching, 50);
 }
 
+bool SameManifold(const Manifold& a, const Manifold& b) {
+    if (a.pointCount != b.pointCount || a.type != b.type) return false;
+    if (a.pointCount == 0) return true;
+    if (!(a.localNormal == b.localNormal) || !(a.localPoint == b.localPoint)) return false;
+    for (int i = 0; i < a.pointCount; ++i) {
+        if (!(a.points[i].localPoint == b.points[i].localPoint) || a.points[i].id.key != b.points[i].id.key)
+            return false;
+    }
+    return true;
+}
+
+TEST(CollidePolygons, KeptFeaturesReclipToTheSameBitsAsTheSearchWhenItWouldChooseThem) {
+    // Random touching pairs, then moved a little: wherever the full search picks the same reference face and
+    // incident edge again (the same point ids), re-clipping the kept features gives its manifold bit for bit; a
+    // manifold whose ids do not name the features unambiguously is refused and the output left alone.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    int kept = 0, refused = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        const PolygonShape a = tumble::testing::RandomPolygon(rng, Vec2(), 0.7f);
+        const PolygonShape b = tumble::testing::RandomPolygon(rng, Vec2(), 0.7f);
+        const Transform xfA = XF(0, 0, 6.0f * unit(rng));
+        const Transform xfB = XF(2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f, 6.0f * unit(rng));
+        Manifold before;
+        tumble::CollidePolygons(&before, &a, xfA, &b, xfB, 0.02f);
+        if (before.pointCount == 0) continue;
+        const Transform moved = XF(xfB.p.x + 0.002f * (unit(rng) - 0.5f), xfB.p.y + 0.002f * (unit(rng) - 0.5f),
+                                   xfB.q.GetAngle() + 0.002f * (unit(rng) - 0.5f));
+        Manifold searched, reclipped;
+        tumble::CollidePolygons(&searched, &a, xfA, &b, moved, 0.02f);
+        reclipped.pointCount = 7; // a marker: a refusal must leave it
+        if (!tumble::CollidePolygonsWithFeatures(&reclipped, before, &a, xfA, &b, moved, 0.02f)) {
+            EXPECT_EQ(reclipped.pointCount, 7) << trial;
+            ++refused;
+            continue;
+        }
+        bool sameFeatures = searched.type == before.type && searched.pointCount == before.pointCount;
+        for (int i = 0; sameFeatures && i < searched.pointCount; ++i)
+            sameFeatures = searched.points[i].id.key == before.points[i].id.key;
+        if (sameFeatures) {
+            EXPECT_TRUE(SameManifold(reclipped, searched)) << trial;
+            ++kept;
+        }
+        // Unmoved, the features re-clip to exactly what the search gave.
+        Manifold again;
+        ASSERT_TRUE(tumble::CollidePolygonsWithFeatures(&again, before, &a, xfA, &b, xfB, 0.02f)) << trial;
+        EXPECT_TRUE(SameManifold(again, before)) << trial;
+    }
+    EXPECT_GT(kept, 200);
+    EXPECT_GT(refused, 0);
+
+    // No points, or a circles manifold: nothing to keep.
+    const PolygonShape box = Box(0.5f, 0.5f);
+    Manifold empty, out;
+    EXPECT_FALSE(tumble::CollidePolygonsWithFeatures(&out, empty, &box, XF(0, 0, 0), &box, XF(0, 1, 0)));
+    Manifold circles;
+    circles.type = Manifold::e_circles;
+    circles.pointCount = 1;
+    EXPECT_FALSE(tumble::CollidePolygonsWithFeatures(&out, circles, &box, XF(0, 0, 0), &box, XF(0, 1, 0)));
+    // Ids of a polygon with more vertices than these have (another pair's manifold): refused, not read out of range.
+    Manifold foreign;
+    foreign.type = Manifold::e_faceA;
+    foreign.pointCount = 2;
+    foreign.points[0].id.cf = {6, 7, tumble::ContactFeature::e_face, tumble::ContactFeature::e_vertex};
+    foreign.points[1].id.cf = {6, 0, tumble::ContactFeature::e_face, tumble::ContactFeature::e_vertex};
+    EXPECT_FALSE(tumble::CollidePolygonsWithFeatures(&out, foreign, &box, XF(0, 0, 0), &box, XF(0, 1, 0)));
+}
+
 } // namespace

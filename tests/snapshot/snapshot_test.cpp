@@ -239,9 +239,11 @@ TEST_F(SnapshotErrors, ResealedCorruptPayloadsAreRefusedOrRestoreSafely) {
 }
 
 TEST_F(SnapshotErrors, StructuralCorruptionIsRefused) {
-    // The tree's capacity (the payload's first varint after the world record: 9 floats and a byte) made too small.
+    // The tree's capacity (the payload's first varint after the world record: 9 floats, a byte and the step index,
+    // one varint byte at step 60) made too small.
     std::vector<uint8_t> bad = blob;
-    bad[snapshot::headerSize + 37] = 1;
+    ASSERT_EQ(bad[snapshot::headerSize + 37], 60u) << "the step index";
+    bad[snapshot::headerSize + 38] = 1;
     Reseal(&bad);
     ExpectRefused(bad, "World::RestoreState");
 }

@@ -114,6 +114,15 @@ void CollidePolygonAndCircle(Manifold* manifold, const PolygonShape* polygonA, c
 void CollidePolygons(Manifold* manifold, const PolygonShape* polygonA, const Transform& xfA,
                      const PolygonShape* polygonB, const Transform& xfB, float margin = 0.0f);
 
+/// CollidePolygons for a pair that has hardly moved since `previous` was made by it: the reference face, which
+/// polygon holds it and the incident edge are read from previous's type and point ids instead of being searched
+/// for, and the clip is the same (the same points, bit for bit, when the search would choose the same features).
+/// Returns false, and leaves manifold unchanged, when previous does not name them unambiguously (no points, one
+/// point on a side plane, ids of other shapes); then CollidePolygons is needed.
+bool CollidePolygonsWithFeatures(Manifold* manifold, const Manifold& previous, const PolygonShape* polygonA,
+                                 const Transform& xfA, const PolygonShape* polygonB, const Transform& xfB,
+                                 float margin = 0.0f);
+
 /// An edge (A) and a circle (B); the ghost vertices remove contacts a neighbouring edge owns.
 void CollideEdgeAndCircle(Manifold* manifold, const EdgeShape* edgeA, const Transform& xfA, const CircleShape* circleB,
                           const Transform& xfB, float margin = 0.0f);

@@ -131,9 +131,12 @@ class Contact {
 
     /// The narrow phase's first half, which touches only this contact and so may run on any thread: updates the
     /// manifolds and the touching flag, matching the impulses of persisting points (warm starting), and keeps
-    /// the touching flag it had (e_wasTouchingFlag). speculativeTime (s) scales the speculative margin. Sensor
-    /// overlap tests count into *statistics. When oldManifold is not null it receives the manifold before.
-    void UpdateManifold(float speculativeTime, CollisionStatistics* statistics, Manifold* oldManifold);
+    /// the touching flag it had (e_wasTouchingFlag). speculativeTime (s) scales the speculative margin; stepIndex
+    /// (ContactManager::m_stepIndex) says whether a resting polygon pair searches its separating axis this step or
+    /// re-clips the features it had. Sensor overlap tests count into *statistics. When oldManifold is not null it
+    /// receives the manifold before.
+    void UpdateManifold(float speculativeTime, uint32_t stepIndex, CollisionStatistics* statistics,
+                        Manifold* oldManifold);
     /// The second half, on the stepping thread: wakes the bodies when touching began or ended, and tells the
     /// listener (if any) of Begin/End/PreSolve; oldManifold is the one UpdateManifold gave (for PreSolve).
     void ReportUpdate(ContactListener* listener, const Manifold& oldManifold);

@@ -53,6 +53,9 @@ class ContactManager {
     ContactListener* m_contactListener = nullptr;
     /// The step time the speculative margin is scaled by (s); set by World::Step before Collide.
     float m_speculativeTime = 0.0f;
+    /// How many steps have run the narrow phase (mod 2^32, saved in snapshots): with a contact's pair key it says
+    /// in which steps a resting polygon pair re-runs its separating-axis search (Contact::UpdateManifold).
+    uint32_t m_stepIndex = 0;
     /// The world's query counters (World::GetStatistics): sensors' overlap tests and continuous collision count here.
     CollisionStatistics m_statistics;
     /// The world's allocator, for contacts.

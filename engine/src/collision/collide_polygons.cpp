@@ -88,9 +88,9 @@ float FindMaxSeparation(int32_t* edgeIndex, const PolygonShape* poly1, const Tra
     return maxSeparation;
 }
 
-// The edge of poly2 most anti-parallel to reference face edge1 of poly1, in world coordinates.
-void FindIncidentEdge(ClipVertex c[2], const PolygonShape* poly1, const Transform& xf1, int32_t edge1,
-                      const PolygonShape* poly2, const Transform& xf2) {
+// The edge of poly2 most anti-parallel to reference face edge1 of poly1: the index of its first vertex.
+int32_t FindIncidentEdge(const PolygonShape* poly1, const Transform& xf1, int32_t edge1, const PolygonShape* poly2,
+                         const Transform& xf2) {
     const int32_t count2 = poly2->m_count;
     const Vec2 normal1 = MulT(xf2.q, Mul(xf1.q, poly1->m_normals[edge1]));
 
@@ -103,67 +103,39 @@ void FindIncidentEdge(ClipVertex c[2], const PolygonShape* poly1, const Transfor
             index = i;
         }
     }
-    const int32_t i1 = index;
-    const int32_t i2 = i1 + 1 < count2 ? i1 + 1 : 0;
-
-    c[0].v = Mul(xf2, poly2->m_vertices[i1]);
-    c[0].id.cf.indexA = static_cast<uint8_t>(edge1);
-    c[0].id.cf.indexB = static_cast<uint8_t>(i1);
-    c[0].id.cf.typeA = ContactFeature::e_face;
-    c[0].id.cf.typeB = ContactFeature::e_vertex;
-
-    c[1].v = Mul(xf2, poly2->m_vertices[i2]);
-    c[1].id.cf.indexA = static_cast<uint8_t>(edge1);
-    c[1].id.cf.indexB = static_cast<uint8_t>(i2);
-    c[1].id.cf.typeA = ContactFeature::e_face;
-    c[1].id.cf.typeB = ContactFeature::e_vertex;
+    return index;
 }
 
-} // namespace
+// The features a manifold's clip starts from: the reference face edge1 of poly1 (B when flip), and the incident
+// edge i1 of poly2.
+struct Features {
+    bool flip = false;
+    int32_t edge1 = 0;
+    int32_t incident = 0;
+};
 
-void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
-                     const Transform& xfB, float margin) {
+// Clips incident edge `features.incident` of poly2 to reference face `features.edge1` of poly1 and keeps the
+// points up to `cutoff` apart. IDs name the reference face and incident vertices (a clipped point: the side
+// plane's vertex and the incident edge), always stored as (A feature, B feature).
+void ClipFaces(Manifold* manifold, const PolygonShape* poly1, const Transform& xf1, const PolygonShape* poly2,
+               const Transform& xf2, const Features& features, float totalRadius, float cutoff) {
     manifold->pointCount = 0;
-    if (polyA->m_count < 3 || polyB->m_count < 3) return; // a polygon whose Set failed has no geometry
-    const float totalRadius = polyA->m_radius + polyB->m_radius;
-
-    int32_t edgeA = 0;
-    const float cutoff = totalRadius + margin; // points up to margin apart are kept (speculative)
-    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB, cutoff);
-    if (separationA > cutoff) return;
-
-    int32_t edgeB = 0;
-    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA, cutoff);
-    if (separationB > cutoff) return;
-
-    // Prefer A's face unless B's is clearly better, so the reference face does not flicker between two
-    // nearly equal choices (which would change the IDs and defeat warm starting).
-    const PolygonShape* poly1;
-    const PolygonShape* poly2;
-    Transform xf1, xf2;
-    int32_t edge1;
-    bool flip;
-    constexpr float tolerance = 0.1f * linearSlop;
-    if (separationB > separationA + tolerance) {
-        poly1 = polyB;
-        poly2 = polyA;
-        xf1 = xfB;
-        xf2 = xfA;
-        edge1 = edgeB;
-        manifold->type = Manifold::e_faceB;
-        flip = true;
-    } else {
-        poly1 = polyA;
-        poly2 = polyB;
-        xf1 = xfA;
-        xf2 = xfB;
-        edge1 = edgeA;
-        manifold->type = Manifold::e_faceA;
-        flip = false;
-    }
-
+    manifold->type = features.flip ? Manifold::e_faceB : Manifold::e_faceA;
+    const int32_t edge1 = features.edge1;
+    const int32_t count2 = poly2->m_count;
+    const int32_t i1 = features.incident;
+    const int32_t i2 = i1 + 1 < count2 ? i1 + 1 : 0;
     ClipVertex incidentEdge[2];
-    FindIncidentEdge(incidentEdge, poly1, xf1, edge1, poly2, xf2);
+    incidentEdge[0].v = Mul(xf2, poly2->m_vertices[i1]);
+    incidentEdge[0].id.cf.indexA = static_cast<uint8_t>(edge1);
+    incidentEdge[0].id.cf.indexB = static_cast<uint8_t>(i1);
+    incidentEdge[0].id.cf.typeA = ContactFeature::e_face;
+    incidentEdge[0].id.cf.typeB = ContactFeature::e_vertex;
+    incidentEdge[1].v = Mul(xf2, poly2->m_vertices[i2]);
+    incidentEdge[1].id.cf.indexA = static_cast<uint8_t>(edge1);
+    incidentEdge[1].id.cf.indexB = static_cast<uint8_t>(i2);
+    incidentEdge[1].id.cf.typeA = ContactFeature::e_face;
+    incidentEdge[1].id.cf.typeB = ContactFeature::e_vertex;
 
     const int32_t count1 = poly1->m_count;
     const int32_t iv1 = edge1;
@@ -203,8 +175,7 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
         cp.normalImpulse = 0.0f;
         cp.tangentImpulse = 0.0f;
         cp.id = clipPoints2[i].id;
-        if (flip) {
-            // IDs are always stored as (A feature, B feature).
+        if (features.flip) {
             const ContactFeature cf = cp.id.cf;
             cp.id.cf.indexA = cf.indexB;
             cp.id.cf.indexB = cf.indexA;
@@ -214,6 +185,97 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
         ++pointCount;
     }
     manifold->pointCount = pointCount;
+}
+
+// The vertex pair (a, b) as an edge of a polygon of `count` vertices: its first vertex, or -1 when they are not
+// neighbours.
+int32_t EdgeOf(int32_t a, int32_t b, int32_t count) {
+    if (b == (a + 1) % count) return a;
+    if (a == (b + 1) % count) return b;
+    return -1;
+}
+
+// Reads back the features ClipFaces started from, from the ids it gave: a point on the reference face names the
+// face; a clipped point names the incident edge; two points both clipped name the face's two vertices, two
+// unclipped ones the incident edge's. One point alone on a side plane, or one unclipped point alone, is ambiguous.
+bool FeaturesOf(const Manifold& manifold, int32_t count1, int32_t count2, Features* features) {
+    if (manifold.type == Manifold::e_circles || manifold.pointCount < 1 || manifold.pointCount > 2) return false;
+    features->flip = manifold.type == Manifold::e_faceB;
+    int32_t edge1 = -1, incident = -1;
+    int32_t vertices1[2] = {-1, -1}, vertices2[2] = {-1, -1};
+    int32_t n1 = 0, n2 = 0;
+    for (int32_t i = 0; i < manifold.pointCount; ++i) {
+        const ContactFeature cf = manifold.points[i].id.cf;
+        // The features as (poly1's, poly2's).
+        const uint8_t type1 = features->flip ? cf.typeB : cf.typeA, type2 = features->flip ? cf.typeA : cf.typeB;
+        const int32_t index1 = features->flip ? cf.indexB : cf.indexA;
+        const int32_t index2 = features->flip ? cf.indexA : cf.indexB;
+        if (index1 >= count1 || index2 >= count2) return false;
+        if (type1 == ContactFeature::e_face && type2 == ContactFeature::e_vertex) {
+            edge1 = index1;
+            vertices2[n2++] = index2;
+        } else if (type1 == ContactFeature::e_vertex && type2 == ContactFeature::e_face) {
+            incident = index2;
+            vertices1[n1++] = index1;
+        } else {
+            return false;
+        }
+    }
+    if (edge1 < 0) edge1 = n1 == 2 ? EdgeOf(vertices1[0], vertices1[1], count1) : -1;
+    if (incident < 0) incident = n2 == 2 ? EdgeOf(vertices2[0], vertices2[1], count2) : -1;
+    if (edge1 < 0 || incident < 0) return false;
+    features->edge1 = edge1;
+    features->incident = incident;
+    return true;
+}
+
+} // namespace
+
+void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
+                     const Transform& xfB, float margin) {
+    manifold->pointCount = 0;
+    if (polyA->m_count < 3 || polyB->m_count < 3) return; // a polygon whose Set failed has no geometry
+    const float totalRadius = polyA->m_radius + polyB->m_radius;
+
+    int32_t edgeA = 0;
+    const float cutoff = totalRadius + margin; // points up to margin apart are kept (speculative)
+    const float separationA = FindMaxSeparation(&edgeA, polyA, xfA, polyB, xfB, cutoff);
+    if (separationA > cutoff) return;
+
+    int32_t edgeB = 0;
+    const float separationB = FindMaxSeparation(&edgeB, polyB, xfB, polyA, xfA, cutoff);
+    if (separationB > cutoff) return;
+
+    // Prefer A's face unless B's is clearly better, so the reference face does not flicker between two
+    // nearly equal choices (which would change the IDs and defeat warm starting).
+    constexpr float tolerance = 0.1f * linearSlop;
+    Features features;
+    features.flip = separationB > separationA + tolerance;
+    features.edge1 = features.flip ? edgeB : edgeA;
+    if (features.flip) {
+        features.incident = FindIncidentEdge(polyB, xfB, edgeB, polyA, xfA);
+        ClipFaces(manifold, polyB, xfB, polyA, xfA, features, totalRadius, cutoff);
+    } else {
+        features.incident = FindIncidentEdge(polyA, xfA, edgeA, polyB, xfB);
+        ClipFaces(manifold, polyA, xfA, polyB, xfB, features, totalRadius, cutoff);
+    }
+}
+
+bool CollidePolygonsWithFeatures(Manifold* manifold, const Manifold& previous, const PolygonShape* polyA,
+                                 const Transform& xfA, const PolygonShape* polyB, const Transform& xfB, float margin) {
+    if (polyA->m_count < 3 || polyB->m_count < 3) return false;
+    Features features;
+    const bool flip = previous.type == Manifold::e_faceB;
+    if (!FeaturesOf(previous, flip ? polyB->m_count : polyA->m_count, flip ? polyA->m_count : polyB->m_count,
+                    &features))
+        return false;
+    const float totalRadius = polyA->m_radius + polyB->m_radius;
+    const float cutoff = totalRadius + margin;
+    if (features.flip)
+        ClipFaces(manifold, polyB, xfB, polyA, xfA, features, totalRadius, cutoff);
+    else
+        ClipFaces(manifold, polyA, xfA, polyB, xfB, features, totalRadius, cutoff);
+    return true;
 }
 
 } // namespace tumble

@@ -157,7 +157,8 @@ void Contact::Destroy(Contact* contact, BlockAllocator* allocator) {
     allocator->Free(contact, static_cast<int32_t>(sizeof(Contact)));
 }
 
-void Contact::UpdateManifold(float speculativeTime, CollisionStatistics* statistics, Manifold* oldManifold) {
+void Contact::UpdateManifold(float speculativeTime, uint32_t stepIndex, CollisionStatistics* statistics,
+                             Manifold* oldManifold) {
     if (oldManifold != nullptr) *oldManifold = m_manifold;
 
     // Re-enable every step: PreSolve may disable it for this step only.
@@ -190,7 +191,21 @@ void Contact::UpdateManifold(float speculativeTime, CollisionStatistics* statist
                             Abs(bodyB->m_angularVelocity) * bodyB->m_maxExtent;
         const float margin = speculativeDistance + speculativeTime * speed;
         const Manifold oldSolver = m_solverManifold;
-        m_evaluate(&m_solverManifold, m_shapeA, m_indexA, m_shapeB, m_indexB, xfA, xfB, margin);
+        // A resting polygon pair keeps its reference face and incident edge (read back from the ids) and only
+        // re-clips them, skipping the separating-axis search, while it moves less than a slop in the steps between
+        // two searches: then no other face can have become the reference. Every pair still searches once in
+        // featureSearchSteps steps, in a step its pair key and the step index choose, so that the work is spread
+        // evenly and a snapshot (which saves the index) restores the same choice.
+        constexpr uint32_t featureSearchSteps = 8;
+        const uint32_t pairHash =
+            static_cast<uint32_t>(m_pairKey) * 0x9e3779b1u ^ static_cast<uint32_t>(m_pairKey >> 32);
+        const bool keepFeatures = m_evaluate == EvaluatePolygons && wasTouching && oldSolver.pointCount > 0 &&
+                                  ((stepIndex + pairHash) & (featureSearchSteps - 1)) != 0 &&
+                                  speculativeTime * speed * static_cast<float>(featureSearchSteps) < linearSlop;
+        if (!keepFeatures ||
+            !CollidePolygonsWithFeatures(&m_solverManifold, oldSolver, static_cast<const PolygonShape*>(m_shapeA), xfA,
+                                         static_cast<const PolygonShape*>(m_shapeB), xfB, margin))
+            m_evaluate(&m_solverManifold, m_shapeA, m_indexA, m_shapeB, m_indexB, xfA, xfB, margin);
         // Carry over the impulses of points that persist (same contact ID), for warm starting.
         for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
             ManifoldPoint& mp2 = m_solverManifold.points[i];

@@ -52,6 +52,7 @@ void WorldSolver::NarrowBlock(const Stage& /*stage*/, int32_t begin, int32_t end
     WorldScratch& s = *run.world->m_scratch;
     CollisionStatistics* statistics = &s.workerStatistics[static_cast<std::size_t>(worker)];
     const float speculativeTime = manager.m_speculativeTime;
+    const uint32_t stepIndex = manager.m_stepIndex;
     // Memory is asked early for what the update reads and writes, in two waves: a contact's head up to its world
     // manifold eight contacts ahead, then, once that head has arrived, its shapes and bodies four ahead. The walk's
     // time is mostly waiting for these to arrive.
@@ -82,7 +83,7 @@ void WorldSolver::NarrowBlock(const Stage& /*stage*/, int32_t begin, int32_t end
             const int32_t proxyIdB = static_cast<int32_t>(c->m_pairKey & 0xffffffffu);
             if (manager.m_broadPhase.TestOverlap(proxyIdA, proxyIdB)) {
                 fate |= e_overlapping;
-                c->UpdateManifold(speculativeTime, statistics,
+                c->UpdateManifold(speculativeTime, stepIndex, statistics,
                                   run.keepOldManifolds ? &s.oldManifolds[static_cast<std::size_t>(i)] : nullptr);
                 const uint32_t flags = c->m_flags;
                 const bool touching = (flags & Contact::e_touchingFlag) != 0;

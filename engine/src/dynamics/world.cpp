@@ -376,6 +376,7 @@ void World::Step(float timeStep, int32_t subStepCount) {
     m_scratch->wokenInStep.clear();
     m_scratch->recordWoken = true;
     WorldSolver::Collide(this);
+    ++m_contactManager.m_stepIndex;
     m_profile.collide = lap.Lap();
     stepTime += m_profile.collide;
 

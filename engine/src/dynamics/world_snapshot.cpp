@@ -405,6 +405,7 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
          (world.m_continuousPhysics ? e_worldContinuous : 0u) | (world.m_subStepping ? e_worldSubStepping : 0u) |
          (world.m_clearForces ? e_worldClearForces : 0u) | (world.m_newContacts ? e_worldNewContacts : 0u) |
          (world.m_portableLanes ? e_worldPortableLanes : 0u));
+    w.Var(cm.m_stepIndex);
 
     // The broad-phase first: the fixtures' proxy ids are checked against its leaves.
     uint32_t st[s_streamCount] = {};
@@ -1326,6 +1327,7 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
     for (float& t : tuning)
         t = FiniteFloat(r);
     const uint32_t switches = r.U8();
+    const uint32_t stepIndex = r.Var();
     if (r.Failed()) return "the world record is truncated or holds a non-finite value";
     if ((switches & ~0x7fu) != 0) return "the world record has unknown bits";
     if (tuning[0] <= 0.0f || tuning[1] <= 0.0f || tuning[2] <= 0.0f || tuning[3] <= 0.0f || tuning[4] <= 0.0f ||
@@ -1344,6 +1346,7 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
         world->m_clearForces = (switches & e_worldClearForces) != 0;
         world->m_newContacts = (switches & e_worldNewContacts) != 0;
         world->m_portableLanes = (switches & e_worldPortableLanes) != 0;
+        world->m_contactManager.m_stepIndex = stepIndex;
     }
     if (const char* e = LoadTree<apply>(world, r, s)) return e;
     if (const char* e = LoadBodies<apply>(world, r, s)) return e;
