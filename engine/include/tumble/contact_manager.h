@@ -31,6 +31,9 @@ class ContactManager {
     void FindNewContacts();
     /// Destroys a contact, telling the listener EndContact when it was touching.
     void Destroy(Contact* contact);
+    /// Puts a new contact at the head of the world's list and of its two bodies' lists (AddPair, and a snapshot's
+    /// restore, which places it in the array and the pair set itself).
+    void LinkContact(Contact* contact);
 
     /// The fixtures' proxies (one per shape child).
     BroadPhase m_broadPhase;

@@ -86,10 +86,19 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     Contact* c = Contact::Create(fixtureA, indexA, fixtureB, indexB, m_allocator);
     if (c == nullptr) return;
 
-    // The pair table may have swapped the fixtures.
-    bodyA = c->GetFixtureA()->GetBody();
-    bodyB = c->GetFixtureB()->GetBody();
+    LinkContact(c);
 
+    c->m_pairKey = pairKey;
+    c->m_managerIndex = static_cast<int32_t>(m_contacts.size());
+    m_contacts.push_back(c);
+    m_pairs.Insert(pairKey);
+    ++m_contactCount;
+}
+
+void ContactManager::LinkContact(Contact* c) {
+    // The bodies as the contact has them: the pair table may have swapped the fixtures.
+    Body* bodyA = c->m_bodyA;
+    Body* bodyB = c->m_bodyB;
     c->m_prev = nullptr;
     c->m_next = m_contactList;
     if (m_contactList != nullptr) m_contactList->m_prev = c;
@@ -108,12 +117,6 @@ void ContactManager::AddPair(void* proxyUserDataA, void* proxyUserDataB) {
     c->m_nodeB.next = bodyB->m_contactList;
     if (bodyB->m_contactList != nullptr) bodyB->m_contactList->prev = &c->m_nodeB;
     bodyB->m_contactList = &c->m_nodeB;
-
-    c->m_pairKey = pairKey;
-    c->m_managerIndex = static_cast<int32_t>(m_contacts.size());
-    m_contacts.push_back(c);
-    m_pairs.Insert(pairKey);
-    ++m_contactCount;
 }
 
 } // namespace tumble
