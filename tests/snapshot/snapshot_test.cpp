@@ -278,6 +278,27 @@ TEST(SnapshotLock, RestoreAndSaveInsideACallbackAreRefused) {
     EXPECT_TRUE(world.RestoreState(blob)); // and fine once the step is over
 }
 
+TEST(SnapshotFormat, TheStepIndexIsRestored) {
+    // The step index picks the steps in which a resting polygon pair searches its separating axis (the others
+    // re-clip its features), so a restored world must continue from the original's: into a world of the same
+    // shape that has stepped a different number of times, and into a new world.
+    World original(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(original);
+    StepN(original, 37);
+    const std::vector<uint8_t> blob = original.SaveState(true);
+    World other(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(other);
+    StepN(other, 5);
+    ASSERT_NE(other.GetContactManager().m_stepIndex, original.GetContactManager().m_stepIndex);
+    ASSERT_TRUE(other.RestoreState(blob));
+    EXPECT_EQ(other.GetContactManager().m_stepIndex, 37u);
+    const std::unique_ptr<World> made = World::CreateFromState(blob);
+    ASSERT_NE(made, nullptr);
+    EXPECT_EQ(made->GetContactManager().m_stepIndex, 37u);
+    StepN(original, 1);
+    EXPECT_EQ(original.GetContactManager().m_stepIndex, 38u);
+}
+
 TEST(SnapshotFormat, CreateFromStateRefusesBlobsWithoutDefinitionsOrBad) {
     World a(Vec2(0.0f, -10.0f));
     Scenes()[1].build(a);
