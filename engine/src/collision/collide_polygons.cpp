@@ -114,11 +114,18 @@ struct Features {
     int32_t incident = 0;
 };
 
-// Clips incident edge `features.incident` of poly2 to reference face `features.edge1` of poly1 and keeps the
-// points up to `cutoff` apart. IDs name the reference face and incident vertices (a clipped point: the side
-// plane's vertex and the incident edge), always stored as (A feature, B feature).
-void ClipFaces(Manifold* manifold, const PolygonShape* poly1, const Transform& xf1, const PolygonShape* poly2,
-               const Transform& xf2, const Features& features, float totalRadius, float cutoff) {
+// Clips incident edge `features.incident` of poly2 to reference face `features.edge1` of poly1 (poly1 is B when
+// features.flip) and keeps the points up to `margin` apart beyond the skins. IDs name the reference face and
+// incident vertices (a clipped point: the side plane's vertex and the incident edge), always stored as
+// (A feature, B feature).
+void ClipFaces(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
+               const Transform& xfB, const Features& features, float margin) {
+    const PolygonShape* poly1 = features.flip ? polyB : polyA;
+    const PolygonShape* poly2 = features.flip ? polyA : polyB;
+    const Transform& xf1 = features.flip ? xfB : xfA;
+    const Transform& xf2 = features.flip ? xfA : xfB;
+    const float totalRadius = polyA->m_radius + polyB->m_radius;
+    const float cutoff = totalRadius + margin; // points up to margin apart are kept (speculative)
     manifold->pointCount = 0;
     manifold->type = features.flip ? Manifold::e_faceB : Manifold::e_faceA;
     const int32_t edge1 = features.edge1;
@@ -198,9 +205,12 @@ int32_t EdgeOf(int32_t a, int32_t b, int32_t count) {
 // Reads back the features ClipFaces started from, from the ids it gave: a point on the reference face names the
 // face; a clipped point names the incident edge; two points both clipped name the face's two vertices, two
 // unclipped ones the incident edge's. One point alone on a side plane, or one unclipped point alone, is ambiguous.
-bool FeaturesOf(const Manifold& manifold, int32_t count1, int32_t count2, Features* features) {
+// countA and countB are the polygons' vertex counts.
+bool FeaturesOf(const Manifold& manifold, int32_t countA, int32_t countB, Features* features) {
     if (manifold.type == Manifold::e_circles || manifold.pointCount < 1 || manifold.pointCount > 2) return false;
     features->flip = manifold.type == Manifold::e_faceB;
+    const int32_t count1 = features->flip ? countB : countA;
+    const int32_t count2 = features->flip ? countA : countB;
     int32_t edge1 = -1, incident = -1;
     int32_t vertices1[2] = {-1, -1}, vertices2[2] = {-1, -1};
     int32_t n1 = 0, n2 = 0;
@@ -252,29 +262,17 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
     Features features;
     features.flip = separationB > separationA + tolerance;
     features.edge1 = features.flip ? edgeB : edgeA;
-    if (features.flip) {
-        features.incident = FindIncidentEdge(polyB, xfB, edgeB, polyA, xfA);
-        ClipFaces(manifold, polyB, xfB, polyA, xfA, features, totalRadius, cutoff);
-    } else {
-        features.incident = FindIncidentEdge(polyA, xfA, edgeA, polyB, xfB);
-        ClipFaces(manifold, polyA, xfA, polyB, xfB, features, totalRadius, cutoff);
-    }
+    features.incident = features.flip ? FindIncidentEdge(polyB, xfB, edgeB, polyA, xfA)
+                                      : FindIncidentEdge(polyA, xfA, edgeA, polyB, xfB);
+    ClipFaces(manifold, polyA, xfA, polyB, xfB, features, margin);
 }
 
 bool CollidePolygonsWithFeatures(Manifold* manifold, const Manifold& previous, const PolygonShape* polyA,
                                  const Transform& xfA, const PolygonShape* polyB, const Transform& xfB, float margin) {
     if (polyA->m_count < 3 || polyB->m_count < 3) return false;
     Features features;
-    const bool flip = previous.type == Manifold::e_faceB;
-    if (!FeaturesOf(previous, flip ? polyB->m_count : polyA->m_count, flip ? polyA->m_count : polyB->m_count,
-                    &features))
-        return false;
-    const float totalRadius = polyA->m_radius + polyB->m_radius;
-    const float cutoff = totalRadius + margin;
-    if (features.flip)
-        ClipFaces(manifold, polyB, xfB, polyA, xfA, features, totalRadius, cutoff);
-    else
-        ClipFaces(manifold, polyA, xfA, polyB, xfB, features, totalRadius, cutoff);
+    if (!FeaturesOf(previous, polyA->m_count, polyB->m_count, &features)) return false;
+    ClipFaces(manifold, polyA, xfA, polyB, xfB, features, margin);
     return true;
 }
 
