@@ -69,24 +69,68 @@ enum : uint32_t {
     e_fixtureKnownBits = (1u << 4) - 1,
 };
 
-// A contact record's header byte (the contact's flags byte follows unless they repeat).
+// A contact record's header byte. Its low five bits name the point pattern and the pair's proxy distance among
+// the last few the contacts used (a pile's contacts cycle through a few kinds): the large pyramid names all but
+// 0.2 % of its patterns and 1.6 % of its distances so, where writing them took three bytes a contact.
 enum : uint32_t {
-    e_contactNextIndex = 1u << 0,  // its place in the manager's array is the previous contact's + 1
-    e_contactMaterial = 1u << 1,   // friction, restitution, threshold or tangent speed differ from the previous
-    e_contactWideIds = 1u << 2,    // point ids do not fit a byte
-    e_contactSubset = 1u << 3,     // the program's manifold is a subset of the solver's (mask follows)
-    e_contactGeometry = 1u << 4,   // no awake body: the manifolds' geometry and the world manifold follow
-    e_contactAIsHigh = 1u << 5,    // fixture A's proxy is the pair's higher id
-    e_contactSameFlags = 1u << 6,  // the contact's flags are the previous contact's (no flags byte)
-    e_contactSamePoints = 1u << 7, // point counts, type, mask and point ids are the previous contact's
+    e_contactPatternBits = 7u,    // the point pattern's place in the recent patterns; 7: a new one follows
+    e_contactDistanceShift = 3,   // the proxy distance's place in the recent distances; 3: a new one follows
+    e_contactSameFlags = 1u << 5, // the contact's flags are the previous contact's (no flags byte)
+    e_contactNextIndex = 1u << 6, // its place in the manager's array is the previous contact's + 1
+    e_contactExtras = 1u << 7,    // an extras byte follows
     e_contactKnownBits = 0xffu,
 };
+// A contact's extras byte: what a pile's contacts seldom have.
+enum : uint32_t {
+    e_contactMaterial = 1u << 0, // friction, restitution, threshold or tangent speed differ from the previous
+    e_contactGeometry = 1u << 1, // no awake body: the manifolds' geometry and the world manifold follow
+    e_contactKnownExtras = 3u,
+};
+// A point pattern's kind byte.
+enum : uint32_t {
+    e_patternSubset = 1u << 0,  // the program's manifold is a subset of the solver's (the counts' mask says which)
+    e_patternWideIds = 1u << 1, // point ids do not fit a byte
+    e_patternAIsHigh = 1u << 2, // fixture A's proxy is the pair's higher id
+    e_patternKnownBits = 7u,
+};
+constexpr int recentPatterns = 7;
+constexpr int recentDistances = 3;
 constexpr uint32_t contactFlagBits = 0xffu; // Contact::Flags
-/// The longest contact record: header, flags and counts bytes, the pair, the array place, the material, each solver
-/// point's id and impulses, the program's manifold when it is not a subset, and the geometry of a resting contact.
+/// The longest contact record: header, extras and flags bytes, a new pattern (kind, counts, ids), the pair, the
+/// array place, the material, each solver point's impulses, the program's manifold when it is not a subset, and the
+/// geometry of a resting contact.
 constexpr std::size_t contactRecordBytes =
-    3 + 3 * snapshot::maxVarBytes + 4 * 4 + maxManifoldPoints * (4 + 2 * snapshot::maxPackedBytes) +
-    (1 + 4 * 4 + maxManifoldPoints * 5 * 4) + (4 * 4 + maxManifoldPoints * 2 * 4) + (2 * 4 + maxManifoldPoints * 3 * 4);
+    3 + static_cast<std::size_t>(2 + maxManifoldPoints * 4) + 3 * snapshot::maxVarBytes + 4 * 4 +
+    maxManifoldPoints * 2 * snapshot::maxPackedBytes + (1 + 4 * 4 + maxManifoldPoints * 5 * 4) +
+    (4 * 4 + maxManifoldPoints * 2 * 4) + (2 * 4 + maxManifoldPoints * 3 * 4);
+
+/// Values the last records used, the most recent first: a record names one by its place instead of writing it
+/// again. The writer and the reader keep the same list (Use after every record).
+template <typename T, int n>
+struct RecentValues {
+    T values[static_cast<std::size_t>(n)] = {};
+    /// The value's place, or n when it is not in the list.
+    int Find(const T& v) const {
+        for (int i = 0; i < n; ++i)
+            if (values[i] == v) return i;
+        return n;
+    }
+    /// Moves the value at place k to the front; k == n puts a new value there, dropping the oldest.
+    void Use(int k, const T& v) {
+        for (int i = k < n ? k : n - 1; i > 0; --i)
+            values[i] = values[i - 1];
+        values[0] = v;
+    }
+};
+
+/// What a contact's points are, apart from their impulses: the counts byte (solver and program point counts, the
+/// manifold type, the subset mask), the kind bits and the solver points' ids (0 past the count).
+struct PointPattern {
+    uint32_t counts = 0;
+    uint32_t kind = 0;
+    uint32_t ids[maxManifoldPoints] = {0, 0};
+    bool operator==(const PointPattern&) const = default;
+};
 
 // The streams of packed floats (Writer::Packed): each field is predicted by the same field of the previous body,
 // leaf or contact point.
@@ -216,12 +260,40 @@ bool SubsetMask(const Manifold& solver, const Manifold& touching, uint32_t* mask
 
 } // namespace
 
+/// A contact as the checking pass decoded it, for the applying pass.
+struct ContactRecord {
+    uint64_t key = 0;   // the proxy pair
+    int32_t index = 0;  // the place in the manager's array
+    uint32_t flags = 0; // Contact::Flags
+    PointPattern pattern;
+    uint32_t material = 0; // in SnapshotScratch::materials
+    uint32_t extra = 0;    // in SnapshotScratch::contactExtras, or noExtra
+    float normal[maxManifoldPoints] = {0.0f, 0.0f};
+    float tangent[maxManifoldPoints] = {0.0f, 0.0f};
+};
+constexpr uint32_t noExtra = 0xffffffffu;
+
+/// What few contacts have: the program's manifold when it is not the subset of the solver's, and the geometry of
+/// one with no awake body.
+struct ContactExtra {
+    Manifold touching;
+    bool hasGeometry = false;
+    Vec2 localNormal, localPoint;
+    Vec2 pointLocal[maxManifoldPoints];
+    WorldManifold world;
+};
+
+struct ContactMaterial {
+    float friction = 0.0f, restitution = 0.0f, threshold = 0.0f, tangentSpeed = 0.0f;
+};
+
 /// What the checking pass learns and the applying pass reuses, and Save's lists: kept by the world from call to
 /// call (World::m_snapshotScratch), so a rollback loop does not allocate them every time.
 struct SnapshotScratch {
     std::vector<uint8_t> nodeState;      // per tree node: 0 unseen, 1 internal, 2 leaf, 3 free
     std::vector<uint8_t> proxyClaimed;   // per tree node: a fixture child claimed this leaf
     std::vector<Fixture*> fixtureByNode; // the target's fixture of each leaf (its proxies may not exist yet)
+    std::vector<int32_t> childByNode;    // and the fixture's child
     std::vector<uint8_t> leafCategory;   // per leaf: its body's type bit as the blob has it (the tree's categories)
     std::vector<int32_t> preorder;       // the tree's nodes in the blob's order
     std::vector<int32_t> stack;
@@ -237,8 +309,13 @@ struct SnapshotScratch {
     uint32_t streams[s_streamCount] = {};       // the packed floats' predictions of the pass under way
     uint32_t featureNormal[featureKeys] = {};   // the first points' impulses by their features, likewise
     uint32_t featureTangent[featureKeys] = {};
-    PairSet pairs;              // the checking pass's set of the contacts' pairs
-    std::vector<uint64_t> keys; // the contacts' pair keys, in the blob's order
+    PairSet pairs;                       // the checking pass's set of the contacts' pairs, then the contact manager's
+    std::vector<ContactRecord> contacts; // the checking pass's decoded contacts (the first contactCount)
+    std::size_t contactCount = 0;
+    std::vector<ContactExtra> contactExtras; // their rare parts
+    std::vector<ContactMaterial> materials;  // their materials, each written once in a run of equal ones
+    std::vector<Contact*> oldContacts;       // the world's contacts by array place while they are replaced
+    Reader afterContacts{nullptr, 0};        // where the checking pass left the contacts section
     int32_t leafCount = 0;
     int32_t movedCount = 0;
     TreeNode* newNodes = nullptr; // a pool of the blob's capacity when the target's differs
@@ -281,8 +358,10 @@ struct WorldSnapshot {
     static const char* LoadTree(World* world, Reader& r, SnapshotScratch& s);
     template <bool apply>
     static const char* LoadBodies(World* world, Reader& r, SnapshotScratch& s);
-    template <bool apply>
-    static const char* LoadContacts(World* world, Reader& r, SnapshotScratch& s);
+    /// The contacts, checked and decoded into the scratch's records (the checking pass); ApplyContacts makes them
+    /// in the world from those records (the applying pass, which skips the section's bytes).
+    static const char* CheckContacts(Reader& r, SnapshotScratch& s);
+    static void ApplyContacts(World* world, SnapshotScratch& s);
     template <bool apply>
     static const char* LoadJoints(World* world, Reader& r, SnapshotScratch& s);
 
@@ -538,8 +617,8 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
         int32_t previousIndex = -1;
         int32_t previousLow = 0;
         uint32_t previousFlags = 0;
-        uint32_t previousCounts = 0;
-        uint32_t previousIds[maxManifoldPoints] = {0, 0};
+        RecentValues<PointPattern, recentPatterns> patterns;
+        RecentValues<int32_t, recentDistances> distances;
         float previousMaterial[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         uint32_t featureNormal[featureKeys] = {}, featureTangent[featureKeys] = {};
         const std::size_t count = byAge.size();
@@ -552,7 +631,7 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
             const Contact* c = byAge[i];
             const Manifold& sm = c->m_solverManifold;
             const Manifold& tm = c->m_manifold;
-            uint32_t header = 0;
+            uint32_t header = 0, extras = 0;
             if (c->m_managerIndex == previousIndex + 1) header |= e_contactNextIndex;
             // Materials are written when they differ from the previous contact's (a pile of one material writes
             // them once), so the fixtures are never read here.
@@ -560,50 +639,61 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
             bool sameMaterial = i > 0;
             for (int m = 0; m < 4; ++m)
                 sameMaterial = sameMaterial && SameBits(material[m], previousMaterial[m]);
-            if (!sameMaterial) header |= e_contactMaterial;
-            bool narrowIds = true;
-            for (int32_t p = 0; p < sm.pointCount; ++p)
-                narrowIds = narrowIds && IdFitsByte(sm.points[p].id);
-            if (!narrowIds) header |= e_contactWideIds;
-            uint32_t mask = 0;
-            const bool subset = SubsetMask(sm, tm, &mask);
-            if (subset) header |= e_contactSubset;
+            if (!sameMaterial) extras |= e_contactMaterial;
             // The next narrow phase recomputes the geometry of a contact with an awake body; one between sleeping
             // or static bodies keeps its geometry, and a woken island's solve reads it.
             const bool activeA = c->m_bodyA->IsAwake() && c->m_bodyA->m_type != staticBody;
             const bool activeB = c->m_bodyB->IsAwake() && c->m_bodyB->m_type != staticBody;
-            if (!activeA && !activeB) header |= e_contactGeometry;
-            // The proxy pair from the contact's key; which one is fixture A's is known without the fixtures when
-            // the shapes are of one type (the broad-phase gives the lower id first and Create keeps the order).
+            if (!activeA && !activeB) extras |= e_contactGeometry;
+            if (extras != 0) header |= e_contactExtras;
+
+            // The point pattern: point counts, the manifold type and the subset mask in one byte, the kind bits and
+            // the ids. Which proxy is fixture A's is known without the fixtures when the shapes are of one type (the
+            // broad-phase gives the lower id first and Create keeps the order).
             const int32_t low = static_cast<int32_t>(c->m_pairKey >> 32);
             const int32_t high = static_cast<int32_t>(c->m_pairKey & 0xffffffffu);
+            PointPattern pattern;
+            uint32_t mask = 0;
+            if (SubsetMask(sm, tm, &mask)) pattern.kind |= e_patternSubset;
+            bool narrowIds = true;
+            for (int32_t p = 0; p < sm.pointCount; ++p) {
+                narrowIds = narrowIds && IdFitsByte(sm.points[p].id);
+                pattern.ids[p] = sm.points[p].id.key;
+            }
+            if (!narrowIds) pattern.kind |= e_patternWideIds;
             if (!c->HasEqualShapeTypes() && c->m_fixtureA->m_proxies[c->m_indexA].proxyId == high)
-                header |= e_contactAIsHigh;
+                pattern.kind |= e_patternAIsHigh;
+            pattern.counts = static_cast<uint32_t>(sm.pointCount) | (static_cast<uint32_t>(tm.pointCount) << 2) |
+                             (static_cast<uint32_t>(sm.type) << 4) | (mask << 6);
+            const int patternAt = patterns.Find(pattern);
+            patterns.Use(patternAt, pattern);
+            header |= static_cast<uint32_t>(patternAt);
+            const int distanceAt = distances.Find(high - low);
+            distances.Use(distanceAt, high - low);
+            header |= static_cast<uint32_t>(distanceAt) << e_contactDistanceShift;
 
             const uint32_t flags = c->m_flags & contactFlagBits;
             if (i > 0 && flags == previousFlags) header |= e_contactSameFlags;
-            // Point counts, the manifold type and the subset mask in one byte; with the point ids, often the
-            // previous contact's (a pile's contacts meet the same features).
-            const uint32_t counts = static_cast<uint32_t>(sm.pointCount) | (static_cast<uint32_t>(tm.pointCount) << 2) |
-                                    (static_cast<uint32_t>(sm.type) << 4) | (mask << 6);
-            bool sameShape = i > 0 && counts == previousCounts;
-            for (int32_t p = 0; p < sm.pointCount; ++p)
-                sameShape = sameShape && sm.points[p].id.key == previousIds[p];
-            if (sameShape) header |= e_contactSamePoints;
             RecordWriter r = w.Begin(contactRecordBytes);
             r.U8(header);
+            if (extras != 0) r.U8(extras);
             if ((header & e_contactSameFlags) == 0) r.U8(flags);
             previousFlags = flags;
-            if (!sameShape) r.U8(counts);
-            previousCounts = counts;
-            for (int32_t p = 0; p < sm.pointCount; ++p)
-                previousIds[p] = sm.points[p].id.key;
+            if (patternAt == recentPatterns) {
+                r.U8(pattern.kind), r.U8(pattern.counts);
+                for (int32_t p = 0; p < sm.pointCount; ++p) {
+                    if (narrowIds)
+                        r.U8(IdByte(sm.points[p].id));
+                    else
+                        r.U32(sm.points[p].id.key);
+                }
+            }
             r.SignedVar(low - previousLow);
-            r.Var(static_cast<uint32_t>(high - low - 1));
             previousLow = low;
+            if (distanceAt == recentDistances) r.Var(static_cast<uint32_t>(high - low - 1));
             if ((header & e_contactNextIndex) == 0) r.Var(static_cast<uint32_t>(c->m_managerIndex));
             previousIndex = c->m_managerIndex;
-            if ((header & e_contactMaterial) != 0) {
+            if ((extras & e_contactMaterial) != 0) {
                 for (int m = 0; m < 4; ++m) {
                     r.Float(material[m]);
                     previousMaterial[m] = material[m];
@@ -611,13 +701,6 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
             }
             for (int32_t p = 0; p < sm.pointCount; ++p) {
                 const ManifoldPoint& mp = sm.points[p];
-                if (sameShape) {
-                    // the id is the previous contact's
-                } else if (narrowIds) {
-                    r.U8(IdByte(mp.id));
-                } else {
-                    r.U32(mp.id.key);
-                }
                 // The first point is predicted by the last first point that met the same features (contacts of one
                 // kind carry like loads), the second by the first (they share the load).
                 if (p == 0) {
@@ -628,7 +711,7 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
                     r.Packed(mp.normalImpulse, &st[s_normal1]), r.Packed(mp.tangentImpulse, &st[s_tangent1]);
                 }
             }
-            if (!subset) {
+            if ((pattern.kind & e_patternSubset) == 0) {
                 r.U8(static_cast<uint32_t>(tm.type));
                 r.Float(tm.localNormal.x), r.Float(tm.localNormal.y);
                 r.Float(tm.localPoint.x), r.Float(tm.localPoint.y);
@@ -639,7 +722,7 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
                     r.Float(mp.localPoint.x), r.Float(mp.localPoint.y);
                 }
             }
-            if ((header & e_contactGeometry) != 0) {
+            if ((extras & e_contactGeometry) != 0) {
                 r.Float(sm.localNormal.x), r.Float(sm.localNormal.y), r.Float(sm.localPoint.x);
                 r.Float(sm.localPoint.y);
                 for (int32_t p = 0; p < sm.pointCount; ++p)
@@ -749,6 +832,7 @@ const char* WorldSnapshot::LoadTree(World* world, Reader& r, SnapshotScratch& s)
         s.nodeState.assign(capacity, 0);
         s.proxyClaimed.assign(capacity, 0);
         s.fixtureByNode.assign(capacity, nullptr);
+        s.childByNode.assign(capacity, 0);
         s.leafCategory.assign(capacity, 0);
         s.preorder.clear();
         s.preorder.reserve(nodeCount);
@@ -1068,6 +1152,7 @@ const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& 
                     if (s.proxyClaimed[id] != 0) return "two fixture children claim the same proxy";
                     s.proxyClaimed[id] = 1;
                     s.fixtureByNode[id] = f;
+                    s.childByNode[id] = static_cast<int32_t>(i);
                     s.leafCategory[id] = ProxyCategory(static_cast<BodyType>(bits & 3u)); // the blob's type
                 } else {
                     DynamicTree& tree = world->m_contactManager.m_broadPhase.m_tree;
@@ -1093,54 +1178,58 @@ const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& 
     return nullptr;
 }
 
-template <bool apply>
-const char* WorldSnapshot::LoadContacts(World* world, Reader& r, SnapshotScratch& s) {
-    ContactManager& cm = world->m_contactManager;
+const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
     const uint32_t count = r.Var();
     if (r.Failed() || count > snapshot::maxCount) return "the contact count is bad";
-    s.keys.clear();
-    s.keys.reserve(count);
-    if (!apply) {
-        s.managerPlaceUsed.assign(count, 0);
-    } else {
-        // Out with the old contacts, silently: a restore is not a physical event.
-        for (Contact* c : cm.m_contacts) {
-            c->~Contact();
-            cm.m_allocator->Free(c, static_cast<int32_t>(sizeof(Contact)));
-        }
-        cm.m_contacts.assign(count, nullptr);
-        cm.m_contactList = nullptr;
-        cm.m_contactCount = 0;
-        cm.m_solverContacts.clear();
-    }
+    if (s.contacts.size() < count) s.contacts.resize(count);
+    s.contactCount = count;
+    s.contactExtras.clear();
+    s.materials.clear();
+    s.managerPlaceUsed.assign(count, 0);
     const std::size_t capacity = s.nodeState.size();
     int32_t previousIndex = -1;
     int32_t previousLow = 0;
     uint32_t previousFlags = 0;
-    uint32_t previousCounts = 0;
-    uint32_t previousIds[maxManifoldPoints] = {0, 0};
-    float material[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    RecentValues<PointPattern, recentPatterns> patterns;
+    RecentValues<int32_t, recentDistances> distances;
     for (uint32_t k = 0; k < count; ++k) {
+        ContactRecord& record = s.contacts[k];
         const uint32_t header = r.U8();
+        const uint32_t extras = (header & e_contactExtras) != 0 ? r.U8() : 0u;
         if ((header & e_contactSameFlags) != 0 && k == 0) return "the first contact has no flags";
         const uint32_t flags = (header & e_contactSameFlags) != 0 ? previousFlags : r.U8();
         previousFlags = flags;
-        const bool samePoints = (header & e_contactSamePoints) != 0;
-        if (samePoints && k == 0) return "the first contact has no points";
-        const uint32_t counts = samePoints ? previousCounts : r.U8();
-        previousCounts = counts;
-        const int64_t low64 = int64_t(previousLow) + r.SignedVar();
-        const int64_t high64 = low64 + 1 + int64_t(r.Var());
-        if (r.Failed()) return "the contact records are truncated";
-        if ((flags & ~contactFlagBits) != 0 || (header & ~e_contactKnownBits) != 0)
+        if ((flags & ~contactFlagBits) != 0 || (header & ~e_contactKnownBits) != 0 ||
+            (extras & ~e_contactKnownExtras) != 0)
             return "a contact record has unknown bits";
+        const int patternAt = static_cast<int>(header & e_contactPatternBits);
+        PointPattern pattern;
+        if (patternAt == recentPatterns) {
+            pattern.kind = r.U8();
+            pattern.counts = r.U8();
+            if ((pattern.kind & ~e_patternKnownBits) != 0) return "a contact's point pattern has unknown bits";
+            const int32_t n = Min(static_cast<int32_t>(pattern.counts & 3u), maxManifoldPoints);
+            for (int32_t i = 0; i < n; ++i)
+                pattern.ids[i] = (pattern.kind & e_patternWideIds) != 0 ? r.U32() : IdFromByte(r.U8()).key;
+        } else {
+            pattern = patterns.values[patternAt];
+        }
+        patterns.Use(patternAt, pattern);
+        const int64_t low64 = int64_t(previousLow) + r.SignedVar();
+        const int distanceAt = static_cast<int>((header >> e_contactDistanceShift) & 3u);
+        const int64_t distance = distanceAt == recentDistances ? 1 + int64_t(r.Var()) : distances.values[distanceAt];
+        if (r.Failed()) return "the contact records are truncated";
+        if (distance < 1 || distance > int64_t(capacity)) return "a contact's proxy pair is bad";
+        distances.Use(distanceAt, static_cast<int32_t>(distance));
+        const int64_t high64 = low64 + distance;
+        const uint32_t counts = pattern.counts;
         const int32_t solverCount = static_cast<int32_t>(counts & 3u);
         const int32_t touchingCount = static_cast<int32_t>((counts >> 2) & 3u);
         const uint32_t type = (counts >> 4) & 3u;
         const uint32_t mask = counts >> 6;
         if (solverCount > maxManifoldPoints || touchingCount > maxManifoldPoints || type > 2u)
             return "a contact's manifold is bad";
-        const bool subset = (header & e_contactSubset) != 0;
+        const bool subset = (pattern.kind & e_patternSubset) != 0;
         if (subset) {
             if ((mask >> solverCount) != 0 || __builtin_popcount(mask) != touchingCount)
                 return "a contact's point mask is bad";
@@ -1149,7 +1238,7 @@ const char* WorldSnapshot::LoadContacts(World* world, Reader& r, SnapshotScratch
         }
         if (low64 < 0 || high64 >= int64_t(capacity)) return "a contact's proxy is out of range";
         previousLow = static_cast<int32_t>(low64);
-        const bool aIsHigh = (header & e_contactAIsHigh) != 0;
+        const bool aIsHigh = (pattern.kind & e_patternAIsHigh) != 0;
         const uint32_t proxyA = static_cast<uint32_t>(aIsHigh ? high64 : low64);
         const uint32_t proxyB = static_cast<uint32_t>(aIsHigh ? low64 : high64);
         int32_t index = previousIndex + 1;
@@ -1157,123 +1246,194 @@ const char* WorldSnapshot::LoadContacts(World* world, Reader& r, SnapshotScratch
         if (r.Failed() || index < 0 || static_cast<uint32_t>(index) >= count)
             return "a contact's array place is out of range";
         previousIndex = index;
-        if ((header & e_contactMaterial) != 0) {
-            for (float& m : material)
-                m = FiniteFloat(r);
-            if (!checks::Between(material[0], 0.0f, maxMaterialCoefficient) ||
-                !checks::Between(material[1], 0.0f, maxMaterialCoefficient) || !(material[2] >= 0.0f) ||
-                !checks::Within(material[3], maxBodySpeed))
+        if ((extras & e_contactMaterial) != 0) {
+            ContactMaterial m;
+            m.friction = FiniteFloat(r), m.restitution = FiniteFloat(r);
+            m.threshold = FiniteFloat(r), m.tangentSpeed = FiniteFloat(r);
+            if (!checks::Between(m.friction, 0.0f, maxMaterialCoefficient) ||
+                !checks::Between(m.restitution, 0.0f, maxMaterialCoefficient) || !(m.threshold >= 0.0f) ||
+                !checks::Within(m.tangentSpeed, maxBodySpeed))
                 return "a contact's material is out of range";
+            s.materials.push_back(m);
         } else if (k == 0) {
             return "the first contact has no material";
         }
 
-        FixtureProxy* fpA = nullptr;
-        FixtureProxy* fpB = nullptr;
-        if (!apply) {
-            if (s.nodeState[proxyA] != 2 || s.nodeState[proxyB] != 2) return "a contact's proxy is not a leaf";
-            if (s.managerPlaceUsed[static_cast<std::size_t>(index)] != 0)
-                return "two contacts have the same array place";
-            s.managerPlaceUsed[static_cast<std::size_t>(index)] = 1;
-            const Fixture* fixtureA = s.fixtureByNode[proxyA];
-            const Fixture* fixtureB = s.fixtureByNode[proxyB];
-            if (fixtureA == nullptr || fixtureB == nullptr) return "a contact's proxy has no fixture";
-            if (fixtureA->m_body == fixtureB->m_body) return "a contact joins a body with itself";
-            const int32_t typeA = fixtureA->m_shape->GetType(), typeB = fixtureB->m_shape->GetType();
-            if (!Contact::IsCreatedOrder(typeA, typeB)) return "a contact's shape pair is not one the engine makes";
-            if (typeA == typeB && aIsHigh) return "a contact's proxy order is not the engine's";
-            s.keys.push_back(PairSet::Key(static_cast<int32_t>(proxyA), static_cast<int32_t>(proxyB)));
-        } else {
-            DynamicTree& tree = cm.m_broadPhase.m_tree;
-            fpA = static_cast<FixtureProxy*>(tree.m_userData[proxyA]);
-            fpB = static_cast<FixtureProxy*>(tree.m_userData[proxyB]);
-        }
+        if (s.nodeState[proxyA] != 2 || s.nodeState[proxyB] != 2) return "a contact's proxy is not a leaf";
+        if (s.managerPlaceUsed[static_cast<std::size_t>(index)] != 0) return "two contacts have the same array place";
+        s.managerPlaceUsed[static_cast<std::size_t>(index)] = 1;
+        const Fixture* fixtureA = s.fixtureByNode[proxyA];
+        const Fixture* fixtureB = s.fixtureByNode[proxyB];
+        if (fixtureA == nullptr || fixtureB == nullptr) return "a contact's proxy has no fixture";
+        if (fixtureA->m_body == fixtureB->m_body) return "a contact joins a body with itself";
+        const int32_t typeA = fixtureA->m_shape->GetType(), typeB = fixtureB->m_shape->GetType();
+        if (!Contact::IsCreatedOrder(typeA, typeB)) return "a contact's shape pair is not one the engine makes";
+        if (typeA == typeB && aIsHigh) return "a contact's proxy order is not the engine's";
 
-        Manifold sm;
-        sm.pointCount = solverCount;
-        sm.type = static_cast<Manifold::Type>(type);
-        const bool wideIds = (header & e_contactWideIds) != 0;
+        record.key = PairSet::Key(static_cast<int32_t>(proxyA), static_cast<int32_t>(proxyB));
+        record.index = index;
+        record.flags = flags;
+        record.pattern = pattern;
+        record.material = static_cast<uint32_t>(s.materials.size() - 1);
+        record.extra = noExtra;
         for (int32_t i = 0; i < solverCount; ++i) {
-            ManifoldPoint& mp = sm.points[i];
-            if (samePoints)
-                mp.id.key = previousIds[i];
-            else if (wideIds)
-                mp.id.key = r.U32();
-            else
-                mp.id = IdFromByte(r.U8());
-            previousIds[i] = mp.id.key;
+            // The first point is predicted by the last first point that met the same features, the second by the
+            // first (Save).
             if (i == 0) {
-                const std::size_t key = FeatureKey(mp.id);
-                mp.normalImpulse = FinitePacked(r, &s.featureNormal[key]);
-                mp.tangentImpulse = FinitePacked(r, &s.featureTangent[key]);
+                ContactID id;
+                id.key = pattern.ids[0];
+                const std::size_t key = FeatureKey(id);
+                record.normal[0] = FinitePacked(r, &s.featureNormal[key]);
+                record.tangent[0] = FinitePacked(r, &s.featureTangent[key]);
                 s.streams[s_normal1] = s.featureNormal[key], s.streams[s_tangent1] = s.featureTangent[key];
             } else {
-                mp.normalImpulse = FinitePacked(r, &s.streams[s_normal1]);
-                mp.tangentImpulse = FinitePacked(r, &s.streams[s_tangent1]);
+                record.normal[i] = FinitePacked(r, &s.streams[s_normal1]);
+                record.tangent[i] = FinitePacked(r, &s.streams[s_tangent1]);
             }
         }
-        Manifold tm;
-        if (!subset) {
-            const uint32_t tmType = r.U8();
-            if (tmType > 2u) return "a contact's manifold type is bad";
-            tm.type = static_cast<Manifold::Type>(tmType);
-            tm.localNormal = FiniteVec(r);
-            tm.localPoint = FiniteVec(r);
-            tm.pointCount = touchingCount;
-            for (int32_t i = 0; i < touchingCount; ++i) {
-                ManifoldPoint& mp = tm.points[i];
-                mp.id.key = r.U32();
-                mp.normalImpulse = FiniteFloat(r);
-                mp.tangentImpulse = FiniteFloat(r);
-                mp.localPoint = FiniteVec(r);
+        if (!subset || (extras & e_contactGeometry) != 0) {
+            record.extra = static_cast<uint32_t>(s.contactExtras.size());
+            ContactExtra& extra = s.contactExtras.emplace_back();
+            extra.hasGeometry = (extras & e_contactGeometry) != 0;
+            if (!subset) {
+                Manifold& tm = extra.touching;
+                const uint32_t tmType = r.U8();
+                if (tmType > 2u) return "a contact's manifold type is bad";
+                tm.type = static_cast<Manifold::Type>(tmType);
+                tm.localNormal = FiniteVec(r);
+                tm.localPoint = FiniteVec(r);
+                tm.pointCount = touchingCount;
+                for (int32_t i = 0; i < touchingCount; ++i) {
+                    ManifoldPoint& mp = tm.points[i];
+                    mp.id.key = r.U32();
+                    mp.normalImpulse = FiniteFloat(r);
+                    mp.tangentImpulse = FiniteFloat(r);
+                    mp.localPoint = FiniteVec(r);
+                }
             }
-        }
-        WorldManifold wm;
-        if ((header & e_contactGeometry) != 0) {
-            sm.localNormal = FiniteVec(r);
-            sm.localPoint = FiniteVec(r);
-            for (int32_t i = 0; i < solverCount; ++i)
-                sm.points[i].localPoint = FiniteVec(r);
-            wm.normal = FiniteVec(r);
-            for (int32_t i = 0; i < solverCount; ++i) {
-                wm.points[i] = FiniteVec(r);
-                wm.separations[i] = FiniteFloat(r);
+            if (extra.hasGeometry) {
+                extra.localNormal = FiniteVec(r);
+                extra.localPoint = FiniteVec(r);
+                for (int32_t i = 0; i < solverCount; ++i)
+                    extra.pointLocal[i] = FiniteVec(r);
+                WorldManifold& wm = extra.world;
+                wm.normal = FiniteVec(r);
+                for (int32_t i = 0; i < solverCount; ++i) {
+                    wm.points[i] = FiniteVec(r);
+                    wm.separations[i] = FiniteFloat(r);
+                }
             }
         }
         if (r.Failed()) return "a contact record is truncated or holds a non-finite value";
-        if (subset) {
-            tm = sm;
-            tm.pointCount = 0;
-            for (int32_t i = 0; i < solverCount; ++i)
-                if ((mask >> i) & 1u) tm.points[tm.pointCount++] = sm.points[i];
-        }
-        if (!apply) continue;
-
-        Contact* c = Contact::Create(fpA->fixture, fpA->childIndex, fpB->fixture, fpB->childIndex, cm.m_allocator);
-        c->m_flags = flags;
-        c->m_friction = material[0], c->m_restitution = material[1], c->m_restitutionThreshold = material[2];
-        c->m_tangentSpeed = material[3];
-        c->m_solverManifold = sm;
-        c->m_manifold = tm;
-        c->m_worldManifold = wm;
-        cm.LinkContact(c);
-        c->m_pairKey = PairSet::Key(static_cast<int32_t>(proxyA), static_cast<int32_t>(proxyB));
-        c->m_managerIndex = index;
-        cm.m_contacts[static_cast<std::size_t>(index)] = c;
-        s.keys.push_back(c->m_pairKey);
-        ++cm.m_contactCount;
     }
-    // The pair keys into a set in one go, each slot asked from memory ahead: the checking pass looks for a pair
-    // twice, the applying pass fills the contact manager's set.
-    PairSet& pairs = apply ? cm.m_pairs : s.pairs;
+    // The pair keys into a set in one go, each slot asked from memory ahead: a pair may not come twice. The set is
+    // then the contact manager's (ApplyContacts swaps it in).
+    PairSet& pairs = s.pairs;
     pairs.Clear();
-    pairs.Reserve(s.keys.size());
+    pairs.Reserve(count);
     constexpr std::size_t ahead = 16;
-    for (std::size_t k = 0; k < s.keys.size(); ++k) {
-        if (k + ahead < s.keys.size()) pairs.Prefetch(s.keys[k + ahead]);
-        if (!pairs.Insert(s.keys[k])) return "two contacts have the same proxy pair";
+    for (std::size_t k = 0; k < count; ++k) {
+        if (k + ahead < count) pairs.Prefetch(s.contacts[k + ahead].key);
+        if (!pairs.Insert(s.contacts[k].key)) return "two contacts have the same proxy pair";
     }
     return nullptr;
+}
+
+void WorldSnapshot::ApplyContacts(World* world, SnapshotScratch& s) {
+    ContactManager& cm = world->m_contactManager;
+    const std::size_t count = s.contactCount;
+    // A contact of the world that has the blob's pair at the blob's array place, between the same fixture children,
+    // is kept (a rollback's contacts mostly are): its fixtures, shapes and pair table entry are right already, so
+    // only its state is written. The others are freed at the end, silently (a restore is not a physical event).
+    std::vector<Contact*>& old = s.oldContacts;
+    old.swap(cm.m_contacts);
+    cm.m_contacts.assign(count, nullptr);
+    cm.m_contactList = nullptr;
+    cm.m_solverContacts.clear();
+    constexpr std::size_t ahead = 8;
+    for (std::size_t k = 0; k < count; ++k) {
+        if (k + ahead < count) {
+            const std::size_t next = static_cast<std::size_t>(s.contacts[k + ahead].index);
+            if (next < old.size() && old[next] != nullptr) PrefetchBytes(old[next], sizeof(Contact));
+        }
+        const ContactRecord& record = s.contacts[k];
+        const std::size_t index = static_cast<std::size_t>(record.index);
+        const uint32_t low = static_cast<uint32_t>(record.key >> 32), high = static_cast<uint32_t>(record.key);
+        const bool aIsHigh = (record.pattern.kind & e_patternAIsHigh) != 0;
+        const std::size_t proxyA = aIsHigh ? high : low, proxyB = aIsHigh ? low : high;
+        Fixture* fixtureA = s.fixtureByNode[proxyA];
+        Fixture* fixtureB = s.fixtureByNode[proxyB];
+        const int32_t childA = s.childByNode[proxyA], childB = s.childByNode[proxyB];
+        Contact* c = index < old.size() ? old[index] : nullptr;
+        if (c != nullptr && c->m_pairKey == record.key && c->m_fixtureA == fixtureA && c->m_indexA == childA &&
+            c->m_fixtureB == fixtureB && c->m_indexB == childB) {
+            old[index] = nullptr;
+            c->m_toiCount = 0;
+            c->m_toi = 1.0f;
+            c->m_toiCandidate = -1;
+        } else {
+            c = Contact::Create(fixtureA, childA, fixtureB, childB, cm.m_allocator);
+        }
+        cm.m_contacts[index] = c;
+        c->m_flags = record.flags;
+        const ContactMaterial& m = s.materials[record.material];
+        c->m_friction = m.friction, c->m_restitution = m.restitution, c->m_restitutionThreshold = m.threshold;
+        c->m_tangentSpeed = m.tangentSpeed;
+        const ContactExtra* extra = record.extra != noExtra ? &s.contactExtras[record.extra] : nullptr;
+        const bool geometry = extra != nullptr && extra->hasGeometry;
+        // The solver manifold: ids and impulses; the geometry only for a resting contact (an awake one's is
+        // recomputed by the next narrow phase and reads as zero until then). The points are made here and stored
+        // to both manifolds (reading them back from the contact would wait on the stores).
+        const uint32_t counts = record.pattern.counts;
+        const int32_t pointCount = static_cast<int32_t>(counts & 3u);
+        const Manifold::Type type = static_cast<Manifold::Type>((counts >> 4) & 3u);
+        const Vec2 localNormal = geometry ? extra->localNormal : Vec2();
+        const Vec2 localPoint = geometry ? extra->localPoint : Vec2();
+        ManifoldPoint points[maxManifoldPoints];
+        for (int32_t i = 0; i < pointCount; ++i) {
+            if (geometry) points[i].localPoint = extra->pointLocal[i];
+            points[i].normalImpulse = record.normal[i];
+            points[i].tangentImpulse = record.tangent[i];
+            points[i].id.key = record.pattern.ids[i];
+        }
+        Manifold& sm = c->m_solverManifold;
+        sm.pointCount = pointCount;
+        sm.type = type;
+        sm.localNormal = localNormal;
+        sm.localPoint = localPoint;
+        for (int32_t i = 0; i < maxManifoldPoints; ++i)
+            sm.points[i] = points[i];
+        if ((record.pattern.kind & e_patternSubset) != 0) {
+            // The solver's points with the touching ones moved to the front (the places past the count keep the
+            // solver's, as the saved program manifold had them).
+            Manifold& tm = c->m_manifold;
+            const uint32_t mask = counts >> 6;
+            ManifoldPoint touching[maxManifoldPoints] = {points[0], points[1]};
+            int32_t n = 0;
+            for (int32_t i = 0; i < pointCount; ++i)
+                if ((mask >> i) & 1u) touching[n++] = points[i];
+            tm.type = type;
+            tm.localNormal = localNormal;
+            tm.localPoint = localPoint;
+            for (int32_t i = 0; i < maxManifoldPoints; ++i)
+                tm.points[i] = touching[i];
+            tm.pointCount = n;
+        } else {
+            c->m_manifold = extra->touching;
+        }
+        c->m_worldManifold = geometry ? extra->world : WorldManifold{};
+        cm.LinkContact(c);
+        c->m_pairKey = record.key;
+        c->m_managerIndex = record.index;
+    }
+    for (Contact* c : old) {
+        if (c == nullptr) continue;
+        c->~Contact();
+        cm.m_allocator->Free(c, static_cast<int32_t>(sizeof(Contact)));
+    }
+    old.clear();
+    cm.m_contactCount = static_cast<int32_t>(count);
+    std::swap(cm.m_pairs, s.pairs);
 }
 
 template <bool apply>
@@ -1333,7 +1493,13 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
     }
     if (const char* e = LoadTree<apply>(world, r, s)) return e;
     if (const char* e = LoadBodies<apply>(world, r, s)) return e;
-    if (const char* e = LoadContacts<apply>(world, r, s)) return e;
+    if (apply) {
+        ApplyContacts(world, s);
+        r = s.afterContacts;
+    } else {
+        if (const char* e = CheckContacts(r, s)) return e;
+        s.afterContacts = r;
+    }
     if (const char* e = LoadJoints<apply>(world, r, s)) return e;
     if (!r.AtEnd()) return "the payload has bytes after its last section";
     return nullptr;
