@@ -318,11 +318,18 @@ struct SnapshotScratch {
     Reader afterContacts{nullptr, 0};        // where the checking pass left the contacts section
     int32_t leafCount = 0;
     int32_t movedCount = 0;
-    TreeNode* newNodes = nullptr; // a pool of the blob's capacity when the target's differs
-    void** newUserData = nullptr;
+    // The checking pass's tree, swapped into the world by the applying pass (then it holds the world's old pool).
+    TreeNode* stagedNodes = nullptr;
+    void** stagedUserData = nullptr;
+    uint32_t stagedCapacity = 0;
+    int32_t stagedRoot = nullNode;
+    int32_t stagedNodeCount = 0;
+    int32_t stagedFreeList = nullNode;
+    std::vector<int32_t> stagedMoves;
+    Reader afterTree{nullptr, 0}; // where the checking pass left the tree section
     ~SnapshotScratch() {
-        std::free(newNodes);
-        std::free(newUserData);
+        std::free(stagedNodes);
+        std::free(stagedUserData);
     }
 };
 
@@ -354,8 +361,11 @@ struct WorldSnapshot {
     template <bool apply>
     static const char* Load(World* world, Reader& r, SnapshotScratch& s);
 
-    template <bool apply>
-    static const char* LoadTree(World* world, Reader& r, SnapshotScratch& s);
+    /// The tree, checked and built in the scratch's pool (the checking pass; FinishTree gives it the categories the
+    /// body records name); ApplyTree swaps that pool in (the applying pass, which skips the section's bytes).
+    static const char* CheckTree(Reader& r, SnapshotScratch& s);
+    static void FinishTree(SnapshotScratch& s);
+    static void ApplyTree(World* world, SnapshotScratch& s);
     template <bool apply>
     static const char* LoadBodies(World* world, Reader& r, SnapshotScratch& s);
     /// The contacts, checked and decoded into the scratch's records (the checking pass); ApplyContacts makes them
@@ -819,44 +829,41 @@ struct JointReader {
 
 } // namespace
 
-template <bool apply>
-const char* WorldSnapshot::LoadTree(World* world, Reader& r, SnapshotScratch& s) {
-    BroadPhase& bp = world->m_contactManager.m_broadPhase;
-    DynamicTree& tree = bp.m_tree;
+const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
     const uint32_t capacity = r.Var();
     const uint32_t nodeCount = r.Var();
     if (r.Failed() || capacity > snapshot::maxCount || nodeCount > capacity)
         return "the broad-phase tree's sizes are bad";
-    const int32_t cap = static_cast<int32_t>(capacity);
-    if (!apply) {
-        s.nodeState.assign(capacity, 0);
-        s.proxyClaimed.assign(capacity, 0);
-        s.fixtureByNode.assign(capacity, nullptr);
-        s.childByNode.assign(capacity, 0);
-        s.leafCategory.assign(capacity, 0);
-        s.preorder.clear();
-        s.preorder.reserve(nodeCount);
-        s.leafCount = 0;
-        s.movedCount = 0;
+    s.nodeState.assign(capacity, 0);
+    s.proxyClaimed.assign(capacity, 0);
+    s.fixtureByNode.assign(capacity, nullptr);
+    s.childByNode.assign(capacity, 0);
+    s.leafCategory.assign(capacity, 0);
+    s.preorder.clear();
+    s.preorder.reserve(nodeCount);
+    s.leafCount = 0;
+    s.movedCount = 0;
+    // The tree is built in the scratch's pool, which the applying pass swaps with the world's.
+    if (s.stagedCapacity != capacity) {
+        std::free(s.stagedNodes);
+        std::free(s.stagedUserData);
+        s.stagedCapacity = 0;
+        s.stagedNodes =
+            static_cast<TreeNode*>(std::malloc(sizeof(TreeNode) * Max(std::size_t(capacity), std::size_t(1))));
+        s.stagedUserData = static_cast<void**>(std::malloc(sizeof(void*) * Max(std::size_t(capacity), std::size_t(1))));
+        if (s.stagedNodes == nullptr || s.stagedUserData == nullptr) {
+            std::free(s.stagedNodes);
+            std::free(s.stagedUserData);
+            s.stagedNodes = nullptr;
+            s.stagedUserData = nullptr;
+            return "out of memory for the broad-phase tree's pool";
+        }
+        s.stagedCapacity = capacity;
     }
-    TreeNode* nodes = tree.m_nodes;
-    if (apply) {
-        if (tree.m_nodeCapacity != cap) {
-            // The pool allocated by Restore before this pass.
-            std::free(tree.m_nodes);
-            std::free(tree.m_userData);
-            tree.m_nodes = s.newNodes;
-            tree.m_userData = s.newUserData;
-            s.newNodes = nullptr;
-            s.newUserData = nullptr;
-            tree.m_nodeCapacity = cap;
-            nodes = tree.m_nodes;
-        }
-        for (int32_t i = 0; i < cap; ++i) {
-            nodes[i] = TreeNode();
-            tree.m_userData[i] = nullptr;
-        }
-        s.preorder.clear();
+    TreeNode* nodes = s.stagedNodes;
+    for (uint32_t i = 0; i < capacity; ++i) {
+        nodes[i] = TreeNode();
+        s.stagedUserData[i] = nullptr;
     }
     // Preorder: a stack of internal nodes waiting for children, with how many each has been given.
     Vec2 lastSize(0.0f, 0.0f);
@@ -872,76 +879,63 @@ const char* WorldSnapshot::LoadTree(World* world, Reader& r, SnapshotScratch& s)
         previousId = static_cast<int32_t>(id);
         const bool leaf = (code & 1u) != 0;
         const bool moved = (code & 2u) != 0;
-        if (r.Failed() || id >= capacity) return "a broad-phase tree node is out of range";
         if (!leaf && moved) return "an internal tree node is marked moved";
-        AABB box;
+        if (s.nodeState[id] != 0) return "a broad-phase tree node appears twice";
+        s.nodeState[id] = leaf ? 2 : 1;
+        TreeNode& node = nodes[id];
         if (leaf) {
             uint32_t* st = s.streams;
+            AABB box;
             box.lowerBound.x = FinitePacked(r, &st[s_lowerX]), box.lowerBound.y = FinitePacked(r, &st[s_lowerY]);
             box.upperBound.x = FinitePredicted(r, box.lowerBound.x + lastSize.x);
             box.upperBound.y = FinitePredicted(r, box.lowerBound.y + lastSize.y);
             lastSize = box.upperBound - box.lowerBound;
             if (r.Failed() || !(box.lowerBound.x <= box.upperBound.x) || !(box.lowerBound.y <= box.upperBound.y))
                 return "a proxy's fat AABB is not a box";
+            node.aabb = box;
+            ++s.leafCount;
         }
-        if (!apply) {
-            if (s.nodeState[id] != 0) return "a broad-phase tree node appears twice";
-            s.nodeState[id] = leaf ? 2 : 1;
-            if (leaf) ++s.leafCount;
-            if (moved) ++s.movedCount;
-        }
+        if (moved) ++s.movedCount;
+        node.height = 0; // internal heights are computed below
+        node.moved = moved ? 1 : 0;
         s.preorder.push_back(static_cast<int32_t>(id));
-        const int32_t node = static_cast<int32_t>(id);
         if (k == 0) {
-            root = node;
+            root = static_cast<int32_t>(id);
         } else {
             if (s.stack.empty()) return "the broad-phase tree has nodes outside it";
             const int32_t parent = s.stack.back();
-            if (apply) {
-                nodes[node].parent = parent;
-                if (s.childrenSeen.back() == 0)
-                    nodes[parent].child1 = node;
-                else
-                    nodes[parent].child2 = node;
-            }
+            node.parent = parent;
+            if (s.childrenSeen.back() == 0)
+                nodes[parent].child1 = static_cast<int32_t>(id);
+            else
+                nodes[parent].child2 = static_cast<int32_t>(id);
             if (++s.childrenSeen.back() == 2) {
                 s.stack.pop_back();
                 s.childrenSeen.pop_back();
             }
         }
-        if (apply) {
-            nodes[node].height = 0; // internal heights are computed below
-            nodes[node].moved = moved ? 1 : 0;
-            if (leaf) {
-                nodes[node].aabb = box;
-                nodes[node].categoryBits = s.leafCategory[id]; // found by the checking pass's body records
-            }
-        }
         if (!leaf) {
-            s.stack.push_back(node);
+            s.stack.push_back(static_cast<int32_t>(id));
             s.childrenSeen.push_back(0);
             // Heights are 16 bits (and a tree this deep would be useless anyway).
             if (s.stack.size() > 30000u) return "the broad-phase tree is too deep";
         }
     }
     if (!s.stack.empty()) return "the broad-phase tree is incomplete";
-    if (!apply && nodeCount > 0 && s.leafCount * 2 - 1 != static_cast<int32_t>(nodeCount))
+    if (nodeCount > 0 && s.leafCount * 2 - 1 != static_cast<int32_t>(nodeCount))
         return "the broad-phase tree's node count does not match its leaves";
-    if (apply) {
-        // Children follow their parent in preorder: walking it backwards meets every child before its parent.
-        for (std::size_t k = s.preorder.size(); k-- > 0;) {
-            TreeNode& node = nodes[s.preorder[k]];
-            if (node.child1 == nullNode) continue;
-            const TreeNode& c1 = nodes[node.child1];
-            const TreeNode& c2 = nodes[node.child2];
-            node.aabb.Combine(c1.aabb, c2.aabb);
-            node.height = static_cast<int16_t>(1 + Max(c1.height, c2.height));
-            node.categoryBits = static_cast<uint8_t>(c1.categoryBits | c2.categoryBits);
-        }
-        tree.m_root = root;
-        tree.m_nodeCount = static_cast<int32_t>(nodeCount);
-        tree.m_proxyCount = s.leafCount;
+    // Children follow their parent in preorder: walking it backwards meets every child before its parent. The
+    // categories wait for the body records (FinishTree).
+    for (std::size_t k = s.preorder.size(); k-- > 0;) {
+        TreeNode& node = nodes[s.preorder[k]];
+        if (node.child1 == nullNode) continue;
+        const TreeNode& c1 = nodes[node.child1];
+        const TreeNode& c2 = nodes[node.child2];
+        node.aabb.Combine(c1.aabb, c2.aabb);
+        node.height = static_cast<int16_t>(1 + Max(c1.height, c2.height));
     }
+    s.stagedRoot = root;
+    s.stagedNodeCount = static_cast<int32_t>(nodeCount);
 
     // The free list.
     const uint32_t runCount = r.U32();
@@ -956,50 +950,67 @@ const char* WorldSnapshot::LoadTree(World* world, Reader& r, SnapshotScratch& s)
             return "a broad-phase free run is out of range";
         for (uint32_t i = 0; i < length; ++i) {
             const int32_t id = static_cast<int32_t>(start + i);
-            if (!apply) {
-                if (s.nodeState[static_cast<std::size_t>(id)] != 0) return "a free tree node is also in use";
-                s.nodeState[static_cast<std::size_t>(id)] = 3;
-            } else {
-                nodes[id].height = -1;
-                nodes[id].parent = nullNode;
-                if (previousFree == nullNode)
-                    freeHead = id;
-                else
-                    nodes[previousFree].parent = id;
-            }
+            if (s.nodeState[static_cast<std::size_t>(id)] != 0) return "a free tree node is also in use";
+            s.nodeState[static_cast<std::size_t>(id)] = 3;
+            nodes[id].height = -1;
+            nodes[id].parent = nullNode;
+            if (previousFree == nullNode)
+                freeHead = id;
+            else
+                nodes[previousFree].parent = id;
             previousFree = id;
         }
         freeCount += length;
     }
     if (freeCount + nodeCount != capacity) return "the broad-phase free list does not cover the pool";
-    if (apply) tree.m_freeList = freeHead;
+    s.stagedFreeList = freeHead;
 
     // The move buffer: exactly the leaves marked moved, each once.
     const uint32_t moveCount = r.Var();
     if (r.Failed() || moveCount > capacity) return "the move buffer is bad";
-    if (!apply && static_cast<int32_t>(moveCount) != s.movedCount)
-        return "the move buffer does not match the moved marks";
-    if (apply) {
-        bp.m_moveBuffer.clear();
-        bp.m_moveBuffer.reserve(moveCount);
-    }
+    if (static_cast<int32_t>(moveCount) != s.movedCount) return "the move buffer does not match the moved marks";
+    s.stagedMoves.clear();
+    s.stagedMoves.reserve(moveCount);
     for (uint32_t k = 0; k < moveCount; ++k) {
         const uint32_t code = r.Var();
         if (r.Failed() || code == 0 || code - 1 >= capacity) return "a moved proxy is out of range";
         const uint32_t id = code - 1;
-        if (!apply) {
-            if (s.nodeState[id] != 2 || s.proxyClaimed[id] == 2) return "a moved proxy is not a moved leaf";
-            s.proxyClaimed[id] = 2; // temporarily: buffered once
-        } else {
-            bp.m_moveBuffer.push_back(static_cast<int32_t>(id));
-        }
+        if (s.nodeState[id] != 2 || s.proxyClaimed[id] == 2) return "a moved proxy is not a moved leaf";
+        s.proxyClaimed[id] = 2; // temporarily: buffered once
+        s.stagedMoves.push_back(static_cast<int32_t>(id));
     }
-    if (!apply) {
-        for (std::size_t id = 0; id < capacity; ++id)
-            if (s.proxyClaimed[id] == 2) s.proxyClaimed[id] = 0;
-    }
-    if (apply) bp.m_proxyCount = s.leafCount;
+    for (std::size_t id = 0; id < capacity; ++id)
+        if (s.proxyClaimed[id] == 2) s.proxyClaimed[id] = 0;
+    s.afterTree = r;
     return nullptr;
+}
+
+void WorldSnapshot::FinishTree(SnapshotScratch& s) {
+    TreeNode* nodes = s.stagedNodes;
+    for (std::size_t k = s.preorder.size(); k-- > 0;) {
+        const int32_t id = s.preorder[k];
+        TreeNode& node = nodes[id];
+        if (node.child1 == nullNode)
+            node.categoryBits = s.leafCategory[static_cast<std::size_t>(id)]; // the blob's body type
+        else
+            node.categoryBits = static_cast<uint8_t>(nodes[node.child1].categoryBits | nodes[node.child2].categoryBits);
+    }
+}
+
+void WorldSnapshot::ApplyTree(World* world, SnapshotScratch& s) {
+    BroadPhase& bp = world->m_contactManager.m_broadPhase;
+    DynamicTree& tree = bp.m_tree;
+    std::swap(tree.m_nodes, s.stagedNodes);
+    std::swap(tree.m_userData, s.stagedUserData);
+    const int32_t capacity = static_cast<int32_t>(s.stagedCapacity);
+    s.stagedCapacity = static_cast<uint32_t>(tree.m_nodeCapacity);
+    tree.m_nodeCapacity = capacity;
+    tree.m_root = s.stagedRoot;
+    tree.m_nodeCount = s.stagedNodeCount;
+    tree.m_proxyCount = s.leafCount;
+    tree.m_freeList = s.stagedFreeList;
+    bp.m_moveBuffer.assign(s.stagedMoves.begin(), s.stagedMoves.end());
+    bp.m_proxyCount = s.leafCount;
 }
 
 template <bool apply>
@@ -1491,8 +1502,14 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
         world->m_portableLanes = (switches & e_worldPortableLanes) != 0;
         world->m_contactManager.m_stepIndex = stepIndex;
     }
-    if (const char* e = LoadTree<apply>(world, r, s)) return e;
+    if (apply) {
+        ApplyTree(world, s);
+        r = s.afterTree;
+    } else {
+        if (const char* e = CheckTree(r, s)) return e;
+    }
     if (const char* e = LoadBodies<apply>(world, r, s)) return e;
+    if (!apply) FinishTree(s);
     if (apply) {
         ApplyContacts(world, s);
         r = s.afterContacts;
@@ -1597,21 +1614,6 @@ bool WorldSnapshot::Restore(World* world, const uint8_t* data, std::size_t size)
     if (const char* error = Load<false>(world, check, s)) {
         TUMBLE_ERROR(restoreCall, "%s; the world is unchanged", error);
         return false;
-    }
-    // A pool of the blob's size, allocated before anything is written.
-    DynamicTree& tree = world->m_contactManager.m_broadPhase.m_tree;
-    const std::size_t capacity = s.nodeState.size();
-    std::free(s.newNodes);
-    std::free(s.newUserData);
-    s.newNodes = nullptr;
-    s.newUserData = nullptr;
-    if (static_cast<std::size_t>(tree.m_nodeCapacity) != capacity) {
-        s.newNodes = static_cast<TreeNode*>(std::malloc(sizeof(TreeNode) * Max(capacity, std::size_t(1))));
-        s.newUserData = static_cast<void**>(std::malloc(sizeof(void*) * Max(capacity, std::size_t(1))));
-        if (s.newNodes == nullptr || s.newUserData == nullptr) {
-            TUMBLE_ERROR(restoreCall, "out of memory for a tree of %zu nodes; the world is unchanged", capacity);
-            return false;
-        }
     }
     Reader apply(payload, payloadSize);
     const char* error = Load<true>(world, apply, s);
