@@ -275,13 +275,13 @@ class Reader {
         return static_cast<int32_t>((v >> 1) ^ (0u - (v & 1u)));
     }
     /// Writer::Predicted's float.
-    float Predicted(float prediction) {
+    __attribute__((always_inline)) float Predicted(float prediction) {
         uint32_t predicted;
         std::memcpy(&predicted, &prediction, sizeof predicted);
         return Packed(&predicted);
     }
     /// Writer::Packed's float.
-    float Packed(uint32_t* previous) {
+    __attribute__((always_inline)) float Packed(uint32_t* previous) {
         if (m_packCount == 0) m_control = U8();
         const uint32_t code = (m_control >> (2 * m_packCount)) & 3u;
         m_packCount = (m_packCount + 1) & 3u;

@@ -260,6 +260,37 @@ bool SubsetMask(const Manifold& solver, const Manifold& touching, uint32_t* mask
 
 } // namespace
 
+/// What the checking pass learns of each tree node.
+struct NodeInfo {
+    Fixture* fixture = nullptr; // the target's fixture of a leaf (its proxies may not exist yet)
+    int32_t child = 0;          // and the fixture's child
+    int32_t body = -1;          // the fixture's body, by list position
+    uint8_t state = 0;          // 0 unseen, 1 internal, 2 leaf, 3 free
+    uint8_t claimed = 0;        // a fixture child claimed this leaf (2: in the move buffer, while it is read)
+    uint8_t category = 0;       // a leaf's body type bit as the blob has it (the tree's categories)
+    uint8_t shape = 0;          // a leaf's shape type
+};
+
+/// A body as the checking pass decoded it, for the applying pass.
+struct BodyRecord {
+    Rot q;
+    Vec2 p, c;
+    float a = 0.0f;
+    Vec2 v;
+    float omega = 0.0f, sleepTime = 0.0f;
+    Vec2 force;
+    float torque = 0.0f;
+    uint32_t mass = 0, parameters = 0; // in SnapshotScratch::masses and bodyParameters
+    uint32_t flags = 0, type = 0;
+};
+
+/// A fixture's record: its parameters and its proxies.
+struct FixtureRecord {
+    uint32_t parameters = 0; // in SnapshotScratch::fixtureParameters
+    uint32_t proxyCount = 0;
+    uint32_t firstProxy = 0; // in SnapshotScratch::fixtureProxies
+};
+
 /// A contact as the checking pass decoded it, for the applying pass.
 struct ContactRecord {
     uint64_t key = 0;   // the proxy pair
@@ -290,12 +321,8 @@ struct ContactMaterial {
 /// What the checking pass learns and the applying pass reuses, and Save's lists: kept by the world from call to
 /// call (World::m_snapshotScratch), so a rollback loop does not allocate them every time.
 struct SnapshotScratch {
-    std::vector<uint8_t> nodeState;      // per tree node: 0 unseen, 1 internal, 2 leaf, 3 free
-    std::vector<uint8_t> proxyClaimed;   // per tree node: a fixture child claimed this leaf
-    std::vector<Fixture*> fixtureByNode; // the target's fixture of each leaf (its proxies may not exist yet)
-    std::vector<int32_t> childByNode;    // and the fixture's child
-    std::vector<uint8_t> leafCategory;   // per leaf: its body's type bit as the blob has it (the tree's categories)
-    std::vector<int32_t> preorder;       // the tree's nodes in the blob's order
+    std::vector<NodeInfo> node;    // per tree node, by id
+    std::vector<int32_t> preorder; // the tree's nodes in the blob's order
     std::vector<int32_t> stack;
     std::vector<int32_t> childrenSeen;
     std::vector<uint8_t> managerPlaceUsed;
@@ -327,6 +354,15 @@ struct SnapshotScratch {
     int32_t stagedFreeList = nullNode;
     std::vector<int32_t> stagedMoves;
     Reader afterTree{nullptr, 0}; // where the checking pass left the tree section
+    // The checking pass's bodies and fixtures.
+    std::vector<int32_t> bodyPlaces; // the bodies' array places when the blob gives them (else the list's reverse)
+    std::vector<BodyRecord> bodyRecords;
+    std::vector<MassRecord> masses;             // each written once in a run of equal ones
+    std::vector<BodyParameters> bodyParameters; // likewise
+    std::vector<FixtureRecord> fixtureRecords;  // in body list order, then fixture list order
+    std::vector<FixtureParameters> fixtureParameters;
+    std::vector<uint32_t> fixtureProxies; // the fixtures' proxy ids, child by child
+    Reader afterBodies{nullptr, 0};
     ~SnapshotScratch() {
         std::free(stagedNodes);
         std::free(stagedUserData);
@@ -366,8 +402,10 @@ struct WorldSnapshot {
     static const char* CheckTree(Reader& r, SnapshotScratch& s);
     static void FinishTree(SnapshotScratch& s);
     static void ApplyTree(World* world, SnapshotScratch& s);
-    template <bool apply>
-    static const char* LoadBodies(World* world, Reader& r, SnapshotScratch& s);
+    /// The bodies and their fixtures, checked and decoded into the scratch's records (the checking pass);
+    /// ApplyBodies writes them (the applying pass, which skips the section's bytes).
+    static const char* CheckBodies(World* world, Reader& r, SnapshotScratch& s);
+    static void ApplyBodies(World* world, SnapshotScratch& s);
     /// The contacts, checked and decoded into the scratch's records (the checking pass); ApplyContacts makes them
     /// in the world from those records (the applying pass, which skips the section's bytes).
     static const char* CheckContacts(Reader& r, SnapshotScratch& s);
@@ -783,12 +821,12 @@ float FiniteFloat(Reader& r) {
     if (!IsValid(x)) r.Fail();
     return x;
 }
-float FinitePredicted(Reader& r, float prediction) {
+__attribute__((always_inline)) inline float FinitePredicted(Reader& r, float prediction) {
     const float x = r.Predicted(prediction);
     if (!IsValid(x)) r.Fail();
     return x;
 }
-float FinitePacked(Reader& r, uint32_t* previous) {
+__attribute__((always_inline)) inline float FinitePacked(Reader& r, uint32_t* previous) {
     const float x = r.Packed(previous);
     if (!IsValid(x)) r.Fail();
     return x;
@@ -829,16 +867,13 @@ struct JointReader {
 
 } // namespace
 
-const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
+const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
+    Reader r = in; // a local copy: its position stays in registers
     const uint32_t capacity = r.Var();
     const uint32_t nodeCount = r.Var();
     if (r.Failed() || capacity > snapshot::maxCount || nodeCount > capacity)
         return "the broad-phase tree's sizes are bad";
-    s.nodeState.assign(capacity, 0);
-    s.proxyClaimed.assign(capacity, 0);
-    s.fixtureByNode.assign(capacity, nullptr);
-    s.childByNode.assign(capacity, 0);
-    s.leafCategory.assign(capacity, 0);
+    s.node.assign(capacity, NodeInfo{});
     s.preorder.clear();
     s.preorder.reserve(nodeCount);
     s.leafCount = 0;
@@ -860,11 +895,9 @@ const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
         }
         s.stagedCapacity = capacity;
     }
+    // Every node is written once below, in preorder or in the free list (a pool they do not cover is refused).
     TreeNode* nodes = s.stagedNodes;
-    for (uint32_t i = 0; i < capacity; ++i) {
-        nodes[i] = TreeNode();
-        s.stagedUserData[i] = nullptr;
-    }
+    void** userData = s.stagedUserData;
     // Preorder: a stack of internal nodes waiting for children, with how many each has been given.
     Vec2 lastSize(0.0f, 0.0f);
     int32_t previousId = 0;
@@ -880,9 +913,11 @@ const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
         const bool leaf = (code & 1u) != 0;
         const bool moved = (code & 2u) != 0;
         if (!leaf && moved) return "an internal tree node is marked moved";
-        if (s.nodeState[id] != 0) return "a broad-phase tree node appears twice";
-        s.nodeState[id] = leaf ? 2 : 1;
+        if (s.node[id].state != 0) return "a broad-phase tree node appears twice";
+        s.node[id].state = leaf ? 2 : 1;
         TreeNode& node = nodes[id];
+        node = TreeNode();
+        userData[id] = nullptr;
         if (leaf) {
             uint32_t* st = s.streams;
             AABB box;
@@ -950,10 +985,11 @@ const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
             return "a broad-phase free run is out of range";
         for (uint32_t i = 0; i < length; ++i) {
             const int32_t id = static_cast<int32_t>(start + i);
-            if (s.nodeState[static_cast<std::size_t>(id)] != 0) return "a free tree node is also in use";
-            s.nodeState[static_cast<std::size_t>(id)] = 3;
+            if (s.node[static_cast<std::size_t>(id)].state != 0) return "a free tree node is also in use";
+            s.node[static_cast<std::size_t>(id)].state = 3;
+            nodes[id] = TreeNode();
+            userData[id] = nullptr;
             nodes[id].height = -1;
-            nodes[id].parent = nullNode;
             if (previousFree == nullNode)
                 freeHead = id;
             else
@@ -975,13 +1011,14 @@ const char* WorldSnapshot::CheckTree(Reader& r, SnapshotScratch& s) {
         const uint32_t code = r.Var();
         if (r.Failed() || code == 0 || code - 1 >= capacity) return "a moved proxy is out of range";
         const uint32_t id = code - 1;
-        if (s.nodeState[id] != 2 || s.proxyClaimed[id] == 2) return "a moved proxy is not a moved leaf";
-        s.proxyClaimed[id] = 2; // temporarily: buffered once
+        if (s.node[id].state != 2 || s.node[id].claimed == 2) return "a moved proxy is not a moved leaf";
+        s.node[id].claimed = 2; // temporarily: buffered once
         s.stagedMoves.push_back(static_cast<int32_t>(id));
     }
     for (std::size_t id = 0; id < capacity; ++id)
-        if (s.proxyClaimed[id] == 2) s.proxyClaimed[id] = 0;
+        if (s.node[id].claimed == 2) s.node[id].claimed = 0;
     s.afterTree = r;
+    in = r;
     return nullptr;
 }
 
@@ -991,7 +1028,7 @@ void WorldSnapshot::FinishTree(SnapshotScratch& s) {
         const int32_t id = s.preorder[k];
         TreeNode& node = nodes[id];
         if (node.child1 == nullNode)
-            node.categoryBits = s.leafCategory[static_cast<std::size_t>(id)]; // the blob's body type
+            node.categoryBits = s.node[static_cast<std::size_t>(id)].category; // the blob's body type
         else
             node.categoryBits = static_cast<uint8_t>(nodes[node.child1].categoryBits | nodes[node.child2].categoryBits);
     }
@@ -1013,42 +1050,39 @@ void WorldSnapshot::ApplyTree(World* world, SnapshotScratch& s) {
     bp.m_proxyCount = s.leafCount;
 }
 
-template <bool apply>
-const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& s) {
+const char* WorldSnapshot::CheckBodies(World* world, Reader& in, SnapshotScratch& s) {
+    Reader r = in; // a local copy: its position stays in registers while the stores go to the records
     const int32_t bodyCount = world->m_bodyCount;
     const uint32_t order = r.U8();
     if (r.Failed() || order > 1u) return "the bodies' order is bad";
+    s.bodyPlaces.clear();
     if (order == 1u) {
-        if (!apply) s.managerPlaceUsed.assign(static_cast<std::size_t>(bodyCount), 0);
+        s.managerPlaceUsed.assign(static_cast<std::size_t>(bodyCount), 0);
         for (int32_t k = 0; k < bodyCount; ++k) {
             const uint32_t index = r.Var();
             if (r.Failed() || index >= static_cast<uint32_t>(bodyCount)) return "a body's array place is out of range";
-            if (!apply) {
-                if (s.managerPlaceUsed[index] != 0) return "two bodies have the same array place";
-                s.managerPlaceUsed[index] = 1;
-            } else {
-                Body* b = s.bodies[static_cast<std::size_t>(k)];
-                b->m_worldIndex = static_cast<int32_t>(index);
-                world->m_bodies[index] = b;
-            }
-        }
-    } else if (apply) {
-        for (int32_t k = 0; k < bodyCount; ++k) {
-            Body* b = s.bodies[static_cast<std::size_t>(k)];
-            b->m_worldIndex = bodyCount - 1 - k;
-            world->m_bodies[static_cast<std::size_t>(b->m_worldIndex)] = b;
+            if (s.managerPlaceUsed[index] != 0) return "two bodies have the same array place";
+            s.managerPlaceUsed[index] = 1;
+            s.bodyPlaces.push_back(static_cast<int32_t>(index));
         }
     }
 
+    s.bodyRecords.resize(static_cast<std::size_t>(bodyCount));
+    s.masses.clear();
+    s.bodyParameters.clear();
+    s.fixtureRecords.clear();
+    s.fixtureParameters.clear();
+    s.fixtureProxies.clear();
     MassRecord mass;
     BodyParameters parameters;
     FixtureParameters fp;
     float lastX = 0.0f, lastX2 = 0.0f;
     uint32_t previousFixtureCount = 1;
     int32_t previousProxy = 0;
-    const std::size_t capacity = s.nodeState.size();
+    const std::size_t capacity = s.node.size();
     for (int32_t k = 0; k < bodyCount; ++k) {
         Body* b = s.bodies[static_cast<std::size_t>(k)];
+        BodyRecord& record = s.bodyRecords[static_cast<std::size_t>(k)];
         const uint32_t flagsByte = r.U8();
         const uint32_t flags = flagsByte & 0x7fu;
         const uint32_t bits = r.U8();
@@ -1059,21 +1093,27 @@ const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& 
             return "a body record has unknown bits";
         if (fixtureCount != static_cast<uint32_t>(b->m_fixtureCount))
             return "a body's fixture count differs from this world's (not the same shape)";
-        if ((bits & e_bodyMass) != 0) {
-            mass.mass = FiniteFloat(r), mass.invMass = FiniteFloat(r), mass.I = FiniteFloat(r);
-            mass.invI = FiniteFloat(r), mass.localCenter = FiniteVec(r), mass.minExtent = FiniteFloat(r);
-            mass.maxExtent = FiniteFloat(r);
-            // The ranges the engine keeps: a blob outside them is not one it saved.
-            if (!(mass.mass >= 0.0f && mass.invMass >= 0.0f && mass.I >= 0.0f && mass.invI >= 0.0f &&
-                  mass.minExtent >= 0.0f && mass.maxExtent >= 0.0f))
-                return "a body's mass record is out of range";
+        if ((bits & e_bodyMass) != 0 || k == 0) {
+            if ((bits & e_bodyMass) != 0) {
+                mass.mass = FiniteFloat(r), mass.invMass = FiniteFloat(r), mass.I = FiniteFloat(r);
+                mass.invI = FiniteFloat(r), mass.localCenter = FiniteVec(r), mass.minExtent = FiniteFloat(r);
+                mass.maxExtent = FiniteFloat(r);
+                // The ranges the engine keeps: a blob outside them is not one it saved.
+                if (!(mass.mass >= 0.0f && mass.invMass >= 0.0f && mass.I >= 0.0f && mass.invI >= 0.0f &&
+                      mass.minExtent >= 0.0f && mass.maxExtent >= 0.0f))
+                    return "a body's mass record is out of range";
+            }
+            s.masses.push_back(mass);
         }
-        if ((bits & e_bodyParameters) != 0) {
-            parameters.linearDamping = FiniteFloat(r), parameters.angularDamping = FiniteFloat(r);
-            parameters.gravityScale = FiniteFloat(r);
-            if (!(parameters.linearDamping >= 0.0f && parameters.angularDamping >= 0.0f &&
-                  checks::Within(parameters.gravityScale, maxGravityScale)))
-                return "a body's damping or gravity scale is out of range";
+        if ((bits & e_bodyParameters) != 0 || k == 0) {
+            if ((bits & e_bodyParameters) != 0) {
+                parameters.linearDamping = FiniteFloat(r), parameters.angularDamping = FiniteFloat(r);
+                parameters.gravityScale = FiniteFloat(r);
+                if (!(parameters.linearDamping >= 0.0f && parameters.angularDamping >= 0.0f &&
+                      checks::Within(parameters.gravityScale, maxGravityScale)))
+                    return "a body's damping or gravity scale is out of range";
+            }
+            s.bodyParameters.push_back(parameters);
         }
         Rot q;
         uint32_t* st = s.streams;
@@ -1096,29 +1136,13 @@ const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& 
             force.x = FinitePacked(r, &st[s_fx]), force.y = FinitePacked(r, &st[s_fy]),
             torque = FinitePacked(r, &st[s_torque]);
         if (r.Failed()) return "a body record is truncated or holds a non-finite value";
-        if (apply) {
-            b->m_flags = flags;
-            b->m_type = static_cast<BodyType>(bits & 3u);
-            b->m_mass = mass.mass, b->m_invMass = mass.invMass, b->m_I = mass.I, b->m_invI = mass.invI;
-            b->m_minExtent = mass.minExtent, b->m_maxExtent = mass.maxExtent;
-            b->m_linearDamping = parameters.linearDamping, b->m_angularDamping = parameters.angularDamping;
-            b->m_gravityScale = parameters.gravityScale;
-            b->m_xf.q = q;
-            b->m_xf.p = p;
-            b->m_xf0 = b->m_xf; // a restore is a teleport: not interpolated
-            // The sweep's start is the last step's start: read only inside a step, which sets it first.
-            b->m_sweep.localCenter = mass.localCenter;
-            b->m_sweep.c0 = b->m_sweep.c = c;
-            b->m_sweep.a0 = b->m_sweep.a = a;
-            b->m_sweep.alpha0 = 0.0f;
-            b->m_linearVelocity = v;
-            b->m_angularVelocity = omega;
-            b->m_sleepTime = sleepTime;
-            b->m_force = force;
-            b->m_torque = torque;
-            b->m_islandIndex = -1;
-            b->m_contactList = nullptr; // the contacts are rebuilt
-        }
+        record.flags = flags;
+        record.type = bits & 3u;
+        record.mass = static_cast<uint32_t>(s.masses.size() - 1);
+        record.parameters = static_cast<uint32_t>(s.bodyParameters.size() - 1);
+        record.q = q, record.p = p, record.c = c, record.a = a;
+        record.v = v, record.omega = omega, record.sleepTime = sleepTime;
+        record.force = force, record.torque = torque;
 
         for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next) {
             const uint32_t headerByte = r.U8();
@@ -1131,65 +1155,114 @@ const char* WorldSnapshot::LoadBodies(World* world, Reader& r, SnapshotScratch& 
                 return "a fixture's shape type differs from this world's (not the same shape)";
             if (proxyCount != 0 && proxyCount != static_cast<uint32_t>(childCount))
                 return "a fixture's proxy count differs from its shape's children (not the same shape)";
-            if ((header & e_fixtureParameters) != 0) {
-                fp.friction = FiniteFloat(r), fp.restitution = FiniteFloat(r), fp.threshold = FiniteFloat(r);
-                fp.density = FiniteFloat(r);
-                fp.filter.categoryBits = static_cast<uint16_t>(r.U16());
-                fp.filter.maskBits = static_cast<uint16_t>(r.U16());
-                fp.filter.groupIndex = static_cast<int16_t>(static_cast<uint16_t>(r.U16()));
-                fp.sensor = (header & e_fixtureSensor) != 0;
-                if (!checks::Between(fp.friction, 0.0f, maxMaterialCoefficient) ||
-                    !checks::Between(fp.restitution, 0.0f, maxMaterialCoefficient) || !(fp.threshold >= 0.0f) ||
-                    !checks::Between(fp.density, 0.0f, maxDensity))
-                    return "a fixture's material or density is out of range";
+            if ((header & e_fixtureParameters) != 0 || s.fixtureParameters.empty()) {
+                if ((header & e_fixtureParameters) != 0) {
+                    fp.friction = FiniteFloat(r), fp.restitution = FiniteFloat(r), fp.threshold = FiniteFloat(r);
+                    fp.density = FiniteFloat(r);
+                    fp.filter.categoryBits = static_cast<uint16_t>(r.U16());
+                    fp.filter.maskBits = static_cast<uint16_t>(r.U16());
+                    fp.filter.groupIndex = static_cast<int16_t>(static_cast<uint16_t>(r.U16()));
+                    fp.sensor = (header & e_fixtureSensor) != 0;
+                    if (!checks::Between(fp.friction, 0.0f, maxMaterialCoefficient) ||
+                        !checks::Between(fp.restitution, 0.0f, maxMaterialCoefficient) || !(fp.threshold >= 0.0f) ||
+                        !checks::Between(fp.density, 0.0f, maxDensity))
+                        return "a fixture's material or density is out of range";
+                }
+                s.fixtureParameters.push_back(fp);
             }
             if (((header & e_fixtureSensor) != 0) != fp.sensor) return "a fixture's sensor flag is inconsistent";
             if (r.Failed()) return "a fixture record is truncated or holds a non-finite value";
-            if (apply) {
-                f->m_friction = fp.friction, f->m_restitution = fp.restitution;
-                f->m_restitutionThreshold = fp.threshold, f->m_density = fp.density;
-                f->m_isSensor = fp.sensor;
-                f->m_filter = fp.filter;
-                f->m_proxyCount = static_cast<int32_t>(proxyCount);
-            }
+            s.fixtureRecords.push_back(FixtureRecord{static_cast<uint32_t>(s.fixtureParameters.size() - 1), proxyCount,
+                                                     static_cast<uint32_t>(s.fixtureProxies.size())});
             for (uint32_t i = 0; i < proxyCount; ++i) {
                 const int64_t id64 = int64_t(previousProxy) + UnZigZag(r.Var());
                 if (r.Failed() || id64 < 0 || id64 >= int64_t(capacity)) return "a fixture's proxy id is out of range";
                 const uint32_t id = static_cast<uint32_t>(id64);
                 previousProxy = static_cast<int32_t>(id);
-                FixtureProxy* proxy = f->m_proxies + i;
-                if (!apply) {
-                    if (s.nodeState[id] != 2) return "a fixture's proxy id is not a leaf of the tree";
-                    if (s.proxyClaimed[id] != 0) return "two fixture children claim the same proxy";
-                    s.proxyClaimed[id] = 1;
-                    s.fixtureByNode[id] = f;
-                    s.childByNode[id] = static_cast<int32_t>(i);
-                    s.leafCategory[id] = ProxyCategory(static_cast<BodyType>(bits & 3u)); // the blob's type
-                } else {
-                    DynamicTree& tree = world->m_contactManager.m_broadPhase.m_tree;
-                    proxy->fixture = f;
-                    proxy->childIndex = static_cast<int32_t>(i);
-                    proxy->proxyId = static_cast<int32_t>(id);
-                    proxy->aabb = tree.m_nodes[id].aabb; // the broad-phase box (Fixture::GetAABB)
-                    tree.m_userData[id] = proxy;
-                }
-            }
-            if (apply) {
-                for (int32_t i = static_cast<int32_t>(proxyCount); i < childCount; ++i)
-                    f->m_proxies[i].proxyId = BroadPhase::e_nullProxy;
+                if (s.node[id].state != 2) return "a fixture's proxy id is not a leaf of the tree";
+                if (s.node[id].claimed != 0) return "two fixture children claim the same proxy";
+                s.node[id].claimed = 1;
+                s.node[id].fixture = f;
+                s.node[id].child = static_cast<int32_t>(i);
+                s.node[id].category = ProxyCategory(static_cast<BodyType>(bits & 3u)); // the blob's type
+                s.node[id].body = k;
+                s.node[id].shape = static_cast<uint8_t>(f->m_shape->GetType());
+                s.fixtureProxies.push_back(id);
             }
         }
     }
-    if (!apply) {
-        int32_t claimed = 0;
-        for (std::size_t id = 0; id < capacity; ++id)
-            claimed += s.proxyClaimed[id] != 0 ? 1 : 0;
-        if (claimed != s.leafCount) return "the tree has leaves no fixture owns";
-    }
+    int32_t claimed = 0;
+    for (std::size_t id = 0; id < capacity; ++id)
+        claimed += s.node[id].claimed != 0 ? 1 : 0;
+    if (claimed != s.leafCount) return "the tree has leaves no fixture owns";
+    s.afterBodies = r;
+    in = r;
     return nullptr;
 }
 
-const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
+void WorldSnapshot::ApplyBodies(World* world, SnapshotScratch& s) {
+    const int32_t bodyCount = world->m_bodyCount;
+    for (int32_t k = 0; k < bodyCount; ++k) {
+        Body* b = s.bodies[static_cast<std::size_t>(k)];
+        b->m_worldIndex = s.bodyPlaces.empty() ? bodyCount - 1 - k : s.bodyPlaces[static_cast<std::size_t>(k)];
+        world->m_bodies[static_cast<std::size_t>(b->m_worldIndex)] = b;
+    }
+    DynamicTree& tree = world->m_contactManager.m_broadPhase.m_tree;
+    std::size_t fixtureAt = 0;
+    for (int32_t k = 0; k < bodyCount; ++k) {
+        if (k + 4 < bodyCount) PrefetchBytes(s.bodies[static_cast<std::size_t>(k + 4)], sizeof(Body));
+        Body* b = s.bodies[static_cast<std::size_t>(k)];
+        const BodyRecord& record = s.bodyRecords[static_cast<std::size_t>(k)];
+        const MassRecord& mass = s.masses[record.mass];
+        const BodyParameters& parameters = s.bodyParameters[record.parameters];
+        b->m_flags = record.flags;
+        b->m_type = static_cast<BodyType>(record.type);
+        b->m_mass = mass.mass, b->m_invMass = mass.invMass, b->m_I = mass.I, b->m_invI = mass.invI;
+        b->m_minExtent = mass.minExtent, b->m_maxExtent = mass.maxExtent;
+        b->m_linearDamping = parameters.linearDamping, b->m_angularDamping = parameters.angularDamping;
+        b->m_gravityScale = parameters.gravityScale;
+        b->m_xf.q = record.q;
+        b->m_xf.p = record.p;
+        b->m_xf0 = b->m_xf; // a restore is a teleport: not interpolated
+        // The sweep's start is the last step's start: read only inside a step, which sets it first.
+        b->m_sweep.localCenter = mass.localCenter;
+        b->m_sweep.c0 = b->m_sweep.c = record.c;
+        b->m_sweep.a0 = b->m_sweep.a = record.a;
+        b->m_sweep.alpha0 = 0.0f;
+        b->m_linearVelocity = record.v;
+        b->m_angularVelocity = record.omega;
+        b->m_sleepTime = record.sleepTime;
+        b->m_force = record.force;
+        b->m_torque = record.torque;
+        b->m_islandIndex = -1;
+        b->m_contactList = nullptr; // the contacts are rebuilt
+
+        for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next) {
+            const FixtureRecord& fr = s.fixtureRecords[fixtureAt++];
+            const FixtureParameters& fp = s.fixtureParameters[fr.parameters];
+            f->m_friction = fp.friction, f->m_restitution = fp.restitution;
+            f->m_restitutionThreshold = fp.threshold, f->m_density = fp.density;
+            f->m_isSensor = fp.sensor;
+            f->m_filter = fp.filter;
+            f->m_proxyCount = static_cast<int32_t>(fr.proxyCount);
+            for (uint32_t i = 0; i < fr.proxyCount; ++i) {
+                const uint32_t id = s.fixtureProxies[fr.firstProxy + i];
+                FixtureProxy* proxy = f->m_proxies + i;
+                proxy->fixture = f;
+                proxy->childIndex = static_cast<int32_t>(i);
+                proxy->proxyId = static_cast<int32_t>(id);
+                proxy->aabb = tree.m_nodes[id].aabb; // the broad-phase box (Fixture::GetAABB)
+                tree.m_userData[id] = proxy;
+            }
+            const int32_t childCount = f->m_shape->GetChildCount();
+            for (int32_t i = static_cast<int32_t>(fr.proxyCount); i < childCount; ++i)
+                f->m_proxies[i].proxyId = BroadPhase::e_nullProxy;
+        }
+    }
+}
+
+const char* WorldSnapshot::CheckContacts(Reader& in, SnapshotScratch& s) {
+    Reader r = in; // a local copy: its position stays in registers while the stores go to the records
     const uint32_t count = r.Var();
     if (r.Failed() || count > snapshot::maxCount) return "the contact count is bad";
     if (s.contacts.size() < count) s.contacts.resize(count);
@@ -1197,12 +1270,16 @@ const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
     s.contactExtras.clear();
     s.materials.clear();
     s.managerPlaceUsed.assign(count, 0);
-    const std::size_t capacity = s.nodeState.size();
+    const std::size_t capacity = s.node.size();
     int32_t previousIndex = -1;
     int32_t previousLow = 0;
     uint32_t previousFlags = 0;
     RecentValues<PointPattern, recentPatterns> patterns;
     RecentValues<int32_t, recentDistances> distances;
+    bool createdOrder[Shape::e_typeCount][Shape::e_typeCount];
+    for (int32_t a = 0; a < Shape::e_typeCount; ++a)
+        for (int32_t b = 0; b < Shape::e_typeCount; ++b)
+            createdOrder[a][b] = Contact::IsCreatedOrder(a, b);
     for (uint32_t k = 0; k < count; ++k) {
         ContactRecord& record = s.contacts[k];
         const uint32_t header = r.U8();
@@ -1242,7 +1319,7 @@ const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
             return "a contact's manifold is bad";
         const bool subset = (pattern.kind & e_patternSubset) != 0;
         if (subset) {
-            if ((mask >> solverCount) != 0 || __builtin_popcount(mask) != touchingCount)
+            if ((mask >> solverCount) != 0 || static_cast<int32_t>((mask & 1u) + (mask >> 1)) != touchingCount)
                 return "a contact's point mask is bad";
         } else if (mask != 0) {
             return "a contact's point mask is bad";
@@ -1270,15 +1347,16 @@ const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
             return "the first contact has no material";
         }
 
-        if (s.nodeState[proxyA] != 2 || s.nodeState[proxyB] != 2) return "a contact's proxy is not a leaf";
+        const NodeInfo& nodeA = s.node[proxyA];
+        const NodeInfo& nodeB = s.node[proxyB];
+        if (nodeA.state != 2 || nodeB.state != 2) return "a contact's proxy is not a leaf";
         if (s.managerPlaceUsed[static_cast<std::size_t>(index)] != 0) return "two contacts have the same array place";
         s.managerPlaceUsed[static_cast<std::size_t>(index)] = 1;
-        const Fixture* fixtureA = s.fixtureByNode[proxyA];
-        const Fixture* fixtureB = s.fixtureByNode[proxyB];
-        if (fixtureA == nullptr || fixtureB == nullptr) return "a contact's proxy has no fixture";
-        if (fixtureA->m_body == fixtureB->m_body) return "a contact joins a body with itself";
-        const int32_t typeA = fixtureA->m_shape->GetType(), typeB = fixtureB->m_shape->GetType();
-        if (!Contact::IsCreatedOrder(typeA, typeB)) return "a contact's shape pair is not one the engine makes";
+        // From the node records the body records filled: no fixture or shape is read here.
+        if (nodeA.fixture == nullptr || nodeB.fixture == nullptr) return "a contact's proxy has no fixture";
+        if (nodeA.body == nodeB.body) return "a contact joins a body with itself";
+        const int32_t typeA = nodeA.shape, typeB = nodeB.shape;
+        if (!createdOrder[typeA][typeB]) return "a contact's shape pair is not one the engine makes";
         if (typeA == typeB && aIsHigh) return "a contact's proxy order is not the engine's";
 
         record.key = PairSet::Key(static_cast<int32_t>(proxyA), static_cast<int32_t>(proxyB));
@@ -1347,6 +1425,7 @@ const char* WorldSnapshot::CheckContacts(Reader& r, SnapshotScratch& s) {
         if (k + ahead < count) pairs.Prefetch(s.contacts[k + ahead].key);
         if (!pairs.Insert(s.contacts[k].key)) return "two contacts have the same proxy pair";
     }
+    in = r;
     return nullptr;
 }
 
@@ -1372,9 +1451,9 @@ void WorldSnapshot::ApplyContacts(World* world, SnapshotScratch& s) {
         const uint32_t low = static_cast<uint32_t>(record.key >> 32), high = static_cast<uint32_t>(record.key);
         const bool aIsHigh = (record.pattern.kind & e_patternAIsHigh) != 0;
         const std::size_t proxyA = aIsHigh ? high : low, proxyB = aIsHigh ? low : high;
-        Fixture* fixtureA = s.fixtureByNode[proxyA];
-        Fixture* fixtureB = s.fixtureByNode[proxyB];
-        const int32_t childA = s.childByNode[proxyA], childB = s.childByNode[proxyB];
+        Fixture* fixtureA = s.node[proxyA].fixture;
+        Fixture* fixtureB = s.node[proxyB].fixture;
+        const int32_t childA = s.node[proxyA].child, childB = s.node[proxyB].child;
         Contact* c = index < old.size() ? old[index] : nullptr;
         if (c != nullptr && c->m_pairKey == record.key && c->m_fixtureA == fixtureA && c->m_indexA == childA &&
             c->m_fixtureB == fixtureB && c->m_indexB == childB) {
@@ -1508,8 +1587,13 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
     } else {
         if (const char* e = CheckTree(r, s)) return e;
     }
-    if (const char* e = LoadBodies<apply>(world, r, s)) return e;
-    if (!apply) FinishTree(s);
+    if (apply) {
+        ApplyBodies(world, s);
+        r = s.afterBodies;
+    } else {
+        if (const char* e = CheckBodies(world, r, s)) return e;
+        FinishTree(s);
+    }
     if (apply) {
         ApplyContacts(world, s);
         r = s.afterContacts;
