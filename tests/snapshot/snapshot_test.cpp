@@ -3,6 +3,7 @@
 // refused with the world unchanged; restoring inside a callback is refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -353,6 +354,41 @@ TEST(SnapshotFormat, RestoresIntoAWorldWhoseTreeGrewAndShrank) {
     ASSERT_TRUE(target.RestoreState(blob));
     target.GetContactManager().m_broadPhase.GetTree().Validate();
     StepN(target, 100);
+    EXPECT_EQ(target.Hash(), original.Hash());
+    EXPECT_EQ(BodyBits(target), BodyBits(original));
+}
+
+TEST(SnapshotFormat, KeptAndRemadeContactsStepOnAsTheSavedWorld) {
+    // A rollback target whose contacts partly match the blob's: those with the blob's array place, pair and fixture
+    // children are kept in place, the others are freed and made anew. Two bodies disabled and enabled in turn swap
+    // their proxy ids, so a pair key can come back on other fixtures. The restored world steps on as the saved one.
+    World original(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(original);
+    StepN(original, 100);
+    const std::vector<uint8_t> blob = original.SaveState();
+    StepN(original, 60);
+
+    World target(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(target);
+    StepN(target, 37);
+    Body* first = target.GetBodyList()->GetNext();
+    Body* second = first->GetNext()->GetNext();
+    first->SetEnabled(false);
+    second->SetEnabled(false);
+    first->SetEnabled(true);
+    second->SetEnabled(true);
+    StepN(target, 2);
+    std::vector<const Contact*> before;
+    for (const Contact* c = target.GetContactList(); c != nullptr; c = c->GetNext())
+        before.push_back(c);
+    ASSERT_TRUE(target.RestoreState(blob));
+    int kept = 0, count = 0;
+    for (const Contact* c = target.GetContactList(); c != nullptr; c = c->GetNext(), ++count)
+        kept += std::find(before.begin(), before.end(), c) != before.end() ? 1 : 0;
+    EXPECT_GT(kept, 0);
+    EXPECT_LT(kept, count);
+    target.GetContactManager().m_broadPhase.GetTree().Validate();
+    StepN(target, 60);
     EXPECT_EQ(target.Hash(), original.Hash());
     EXPECT_EQ(BodyBits(target), BodyBits(original));
 }

@@ -39,7 +39,11 @@ class PairSet {
   private:
     static constexpr uint64_t emptySlot = ~uint64_t{0}; // never a key: ids are below 2^31
 
-    std::size_t Slot(uint64_t key) const;
+    std::size_t Slot(uint64_t key) const {
+        // Fibonacci hashing: proxy ids are small and dense, the multiply spreads them over the table.
+        const uint64_t h = key * 0x9E3779B97F4A7C15ull;
+        return static_cast<std::size_t>(h ^ (h >> 29)) & (m_slots.size() - 1);
+    }
     void Grow();
 
     std::vector<uint64_t> m_slots; // open addressing with linear probing; size a power of two

@@ -3,12 +3,6 @@
 
 namespace tumble {
 
-std::size_t PairSet::Slot(uint64_t key) const {
-    // Fibonacci hashing: proxy ids are small and dense, the multiply spreads them over the table.
-    const uint64_t h = key * 0x9E3779B97F4A7C15ull;
-    return static_cast<std::size_t>(h ^ (h >> 29)) & (m_slots.size() - 1);
-}
-
 bool PairSet::Contains(uint64_t key) const {
     if (m_count == 0) return false;
     const std::size_t mask = m_slots.size() - 1;
