@@ -129,8 +129,10 @@ struct PointPattern {
     uint32_t counts = 0;
     uint32_t kind = 0;
     uint32_t ids[maxManifoldPoints] = {0, 0};
-    bool operator==(const PointPattern&) const = default;
+    // Sixteen bytes without padding: compared in one go (Save looks a pattern up among the recent ones per contact).
+    bool operator==(const PointPattern& o) const { return std::memcmp(this, &o, sizeof(PointPattern)) == 0; }
 };
+static_assert(sizeof(PointPattern) == 16, "a point pattern is four 32-bit words, no padding");
 
 // The streams of packed floats (Writer::Packed): each field is predicted by the same field of the previous body,
 // leaf or contact point.
