@@ -393,6 +393,30 @@ TEST(SnapshotFormat, KeptAndRemadeContactsStepOnAsTheSavedWorld) {
     EXPECT_EQ(BodyBits(target), BodyBits(original));
 }
 
+TEST(SnapshotFormat, RestoringTheBlobJustSavedKeepsEveryContact) {
+    // Every contact has the world's pair at its place: all are kept, the contact manager's pair set too, and the
+    // world steps on as one that was never restored.
+    World restored(Vec2(0.0f, -10.0f));
+    World reference(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(restored);
+    Scenes()[0].build(reference);
+    StepN(restored, 100);
+    StepN(reference, 100);
+    std::vector<const Contact*> before;
+    for (const Contact* c = restored.GetContactList(); c != nullptr; c = c->GetNext())
+        before.push_back(c);
+    ASSERT_GT(before.size(), 10u);
+    ASSERT_TRUE(restored.RestoreState(restored.SaveState()));
+    std::vector<const Contact*> after;
+    for (const Contact* c = restored.GetContactList(); c != nullptr; c = c->GetNext())
+        after.push_back(c);
+    EXPECT_EQ(after, before); // the same objects, in the same list order
+    StepN(restored, 60);
+    StepN(reference, 60);
+    EXPECT_EQ(restored.Hash(), reference.Hash());
+    EXPECT_EQ(BodyBits(restored), BodyBits(reference));
+}
+
 TEST(SnapshotFormat, EnabledStateMayDifferBetweenBlobAndWorld) {
     // A body disabled in the target has no proxies; one disabled in the blob has none there. Either way the
     // blob's state wins (found by fuzz_snapshot: the check read the target's missing proxies).

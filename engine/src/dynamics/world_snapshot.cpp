@@ -339,6 +339,7 @@ struct SnapshotScratch {
     uint32_t featureNormal[featureKeys] = {};   // the first points' impulses by their features, likewise
     uint32_t featureTangent[featureKeys] = {};
     PairSet pairs;                       // the checking pass's set of the contacts' pairs, then the contact manager's
+    bool samePairs = false;              // the blob's contacts have the world's pairs, place by place: no set was made
     std::vector<ContactRecord> contacts; // the checking pass's decoded contacts (the first contactCount)
     std::size_t contactCount = 0;
     std::vector<ContactExtra> contactExtras; // their rare parts
@@ -410,7 +411,7 @@ struct WorldSnapshot {
     static void ApplyBodies(World* world, SnapshotScratch& s);
     /// The contacts, checked and decoded into the scratch's records (the checking pass); ApplyContacts makes them
     /// in the world from those records (the applying pass, which skips the section's bytes).
-    static const char* CheckContacts(Reader& r, SnapshotScratch& s);
+    static const char* CheckContacts(const World* world, Reader& r, SnapshotScratch& s);
     static void ApplyContacts(World* world, SnapshotScratch& s);
     template <bool apply>
     static const char* LoadJoints(World* world, Reader& r, SnapshotScratch& s);
@@ -1263,9 +1264,13 @@ void WorldSnapshot::ApplyBodies(World* world, SnapshotScratch& s) {
     }
 }
 
-const char* WorldSnapshot::CheckContacts(Reader& in, SnapshotScratch& s) {
+const char* WorldSnapshot::CheckContacts(const World* world, Reader& in, SnapshotScratch& s) {
     Reader r = in; // a local copy: its position stays in registers while the stores go to the records
     const uint32_t count = r.Var();
+    // Whether every contact has the pair of the world's contact at its array place (a rollback's usually do): then
+    // the blob's pairs are the world's, each once, and the contact manager's pair set stays as it is.
+    const std::vector<Contact*>& current = world->m_contactManager.m_contacts;
+    bool samePairs = current.size() == count;
     if (r.Failed() || count > snapshot::maxCount) return "the contact count is bad";
     if (s.contacts.size() < count) s.contacts.resize(count);
     s.contactCount = count;
@@ -1363,6 +1368,13 @@ const char* WorldSnapshot::CheckContacts(Reader& in, SnapshotScratch& s) {
 
         record.key = PairSet::Key(static_cast<int32_t>(proxyA), static_cast<int32_t>(proxyB));
         record.index = index;
+        if (samePairs) {
+            const std::size_t ahead = static_cast<std::size_t>(index) + 8;
+            if (ahead < current.size() && current[ahead] != nullptr)
+                PrefetchBytes(&current[ahead]->m_pairKey, sizeof(uint64_t));
+            const Contact* there = current[static_cast<std::size_t>(index)];
+            samePairs = there != nullptr && there->m_pairKey == record.key;
+        }
         record.flags = flags;
         record.pattern = pattern;
         record.material = static_cast<uint32_t>(s.materials.size() - 1);
@@ -1416,6 +1428,11 @@ const char* WorldSnapshot::CheckContacts(Reader& in, SnapshotScratch& s) {
             }
         }
         if (r.Failed()) return "a contact record is truncated or holds a non-finite value";
+    }
+    s.samePairs = samePairs;
+    if (samePairs) {
+        in = r;
+        return nullptr;
     }
     // The pair keys into a set in one go, each slot asked from memory ahead: a pair may not come twice. The set is
     // then the contact manager's (ApplyContacts swaps it in).
@@ -1525,7 +1542,7 @@ void WorldSnapshot::ApplyContacts(World* world, SnapshotScratch& s) {
     }
     old.clear();
     cm.m_contactCount = static_cast<int32_t>(count);
-    std::swap(cm.m_pairs, s.pairs);
+    if (!s.samePairs) std::swap(cm.m_pairs, s.pairs);
 }
 
 template <bool apply>
@@ -1600,7 +1617,7 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
         ApplyContacts(world, s);
         r = s.afterContacts;
     } else {
-        if (const char* e = CheckContacts(r, s)) return e;
+        if (const char* e = CheckContacts(world, r, s)) return e;
         s.afterContacts = r;
     }
     if (const char* e = LoadJoints<apply>(world, r, s)) return e;
