@@ -45,6 +45,14 @@ std::vector<uint32_t> BodyBits(const World& world) {
     return bits;
 }
 
+/// The world's contact objects, in list order (a restore keeps some and makes others).
+std::vector<const Contact*> ContactObjects(const World& world) {
+    std::vector<const Contact*> contacts;
+    for (const Contact* c = world.GetContactList(); c != nullptr; c = c->GetNext())
+        contacts.push_back(c);
+    return contacts;
+}
+
 /// Re-seals a payload after a test changed it, so the loader's checks behind the checksum are reached.
 void Reseal(std::vector<uint8_t>* blob) {
     const uint64_t checksum =
@@ -378,15 +386,14 @@ TEST(SnapshotFormat, KeptAndRemadeContactsStepOnAsTheSavedWorld) {
     first->SetEnabled(true);
     second->SetEnabled(true);
     StepN(target, 2);
-    std::vector<const Contact*> before;
-    for (const Contact* c = target.GetContactList(); c != nullptr; c = c->GetNext())
-        before.push_back(c);
+    const std::vector<const Contact*> before = ContactObjects(target);
     ASSERT_TRUE(target.RestoreState(blob));
-    int kept = 0, count = 0;
-    for (const Contact* c = target.GetContactList(); c != nullptr; c = c->GetNext(), ++count)
+    const std::vector<const Contact*> after = ContactObjects(target);
+    int kept = 0;
+    for (const Contact* c : after)
         kept += std::find(before.begin(), before.end(), c) != before.end() ? 1 : 0;
     EXPECT_GT(kept, 0);
-    EXPECT_LT(kept, count);
+    EXPECT_LT(kept, static_cast<int>(after.size()));
     target.GetContactManager().m_broadPhase.GetTree().Validate();
     StepN(target, 60);
     EXPECT_EQ(target.Hash(), original.Hash());
@@ -402,15 +409,10 @@ TEST(SnapshotFormat, RestoringTheBlobJustSavedKeepsEveryContact) {
     Scenes()[0].build(reference);
     StepN(restored, 100);
     StepN(reference, 100);
-    std::vector<const Contact*> before;
-    for (const Contact* c = restored.GetContactList(); c != nullptr; c = c->GetNext())
-        before.push_back(c);
+    const std::vector<const Contact*> before = ContactObjects(restored);
     ASSERT_GT(before.size(), 10u);
     ASSERT_TRUE(restored.RestoreState(restored.SaveState()));
-    std::vector<const Contact*> after;
-    for (const Contact* c = restored.GetContactList(); c != nullptr; c = c->GetNext())
-        after.push_back(c);
-    EXPECT_EQ(after, before); // the same objects, in the same list order
+    EXPECT_EQ(ContactObjects(restored), before); // the same objects, in the same list order
     StepN(restored, 60);
     StepN(reference, 60);
     EXPECT_EQ(restored.Hash(), reference.Hash());

@@ -345,7 +345,7 @@ struct SnapshotScratch {
     std::vector<ContactExtra> contactExtras; // their rare parts
     std::vector<ContactMaterial> materials;  // their materials, each written once in a run of equal ones
     std::vector<Contact*> oldContacts;       // the world's contacts by array place while they are replaced
-    Reader afterContacts{nullptr, 0};        // where the checking pass left the contacts section
+    Reader afterContacts{nullptr, 0};        // where the checking pass left the contacts: the joints, which both read
     int32_t leafCount = 0;
     int32_t movedCount = 0;
     // The checking pass's tree, swapped into the world by the applying pass (then it holds the world's old pool).
@@ -356,7 +356,6 @@ struct SnapshotScratch {
     int32_t stagedNodeCount = 0;
     int32_t stagedFreeList = nullNode;
     std::vector<int32_t> stagedMoves;
-    Reader afterTree{nullptr, 0}; // where the checking pass left the tree section
     // The checking pass's bodies and fixtures.
     std::vector<int32_t> bodyPlaces; // the bodies' array places when the blob gives them (else the list's reverse)
     std::vector<BodyRecord> bodyRecords;
@@ -365,7 +364,6 @@ struct SnapshotScratch {
     std::vector<FixtureRecord> fixtureRecords;  // in body list order, then fixture list order
     std::vector<FixtureParameters> fixtureParameters;
     std::vector<uint32_t> fixtureProxies; // the fixtures' proxy ids, child by child
-    Reader afterBodies{nullptr, 0};
     ~SnapshotScratch() {
         std::free(stagedNodes);
         std::free(stagedUserData);
@@ -401,16 +399,16 @@ struct WorldSnapshot {
     static const char* Load(World* world, Reader& r, SnapshotScratch& s);
 
     /// The tree, checked and built in the scratch's pool (the checking pass; FinishTree gives it the categories the
-    /// body records name); ApplyTree swaps that pool in (the applying pass, which skips the section's bytes).
+    /// body records name); ApplyTree swaps that pool in (the applying pass, which does not read the section).
     static const char* CheckTree(Reader& r, SnapshotScratch& s);
     static void FinishTree(SnapshotScratch& s);
     static void ApplyTree(World* world, SnapshotScratch& s);
     /// The bodies and their fixtures, checked and decoded into the scratch's records (the checking pass);
-    /// ApplyBodies writes them (the applying pass, which skips the section's bytes).
+    /// ApplyBodies writes them (the applying pass, which does not read the section).
     static const char* CheckBodies(World* world, Reader& r, SnapshotScratch& s);
     static void ApplyBodies(World* world, SnapshotScratch& s);
     /// The contacts, checked and decoded into the scratch's records (the checking pass); ApplyContacts makes them
-    /// in the world from those records (the applying pass, which skips the section's bytes).
+    /// in the world from those records (the applying pass, which does not read the section).
     static const char* CheckContacts(const World* world, Reader& r, SnapshotScratch& s);
     static void ApplyContacts(World* world, SnapshotScratch& s);
     template <bool apply>
@@ -1020,7 +1018,6 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
     }
     for (std::size_t id = 0; id < capacity; ++id)
         if (s.node[id].claimed == 2) s.node[id].claimed = 0;
-    s.afterTree = r;
     in = r;
     return nullptr;
 }
@@ -1198,7 +1195,6 @@ const char* WorldSnapshot::CheckBodies(World* world, Reader& in, SnapshotScratch
     for (std::size_t id = 0; id < capacity; ++id)
         claimed += s.node[id].claimed != 0 ? 1 : 0;
     if (claimed != s.leafCount) return "the tree has leaves no fixture owns";
-    s.afterBodies = r;
     in = r;
     return nullptr;
 }
@@ -1267,11 +1263,11 @@ void WorldSnapshot::ApplyBodies(World* world, SnapshotScratch& s) {
 const char* WorldSnapshot::CheckContacts(const World* world, Reader& in, SnapshotScratch& s) {
     Reader r = in; // a local copy: its position stays in registers while the stores go to the records
     const uint32_t count = r.Var();
+    if (r.Failed() || count > snapshot::maxCount) return "the contact count is bad";
     // Whether every contact has the pair of the world's contact at its array place (a rollback's usually do): then
     // the blob's pairs are the world's, each once, and the contact manager's pair set stays as it is.
     const std::vector<Contact*>& current = world->m_contactManager.m_contacts;
     bool samePairs = current.size() == count;
-    if (r.Failed() || count > snapshot::maxCount) return "the contact count is bad";
     if (s.contacts.size() < count) s.contacts.resize(count);
     s.contactCount = count;
     s.contactExtras.clear();
@@ -1600,23 +1596,17 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
         world->m_portableLanes = (switches & e_worldPortableLanes) != 0;
         world->m_contactManager.m_stepIndex = stepIndex;
     }
+    // The tree, the bodies and the contacts are decoded by the checking pass only; the applying pass writes them
+    // from its records and goes on at the joints.
     if (apply) {
         ApplyTree(world, s);
-        r = s.afterTree;
-    } else {
-        if (const char* e = CheckTree(r, s)) return e;
-    }
-    if (apply) {
         ApplyBodies(world, s);
-        r = s.afterBodies;
-    } else {
-        if (const char* e = CheckBodies(world, r, s)) return e;
-        FinishTree(s);
-    }
-    if (apply) {
         ApplyContacts(world, s);
         r = s.afterContacts;
     } else {
+        if (const char* e = CheckTree(r, s)) return e;
+        if (const char* e = CheckBodies(world, r, s)) return e;
+        FinishTree(s);
         if (const char* e = CheckContacts(world, r, s)) return e;
         s.afterContacts = r;
     }
