@@ -91,8 +91,27 @@ struct ClipVertex {
 /// Sutherland-Hodgman clipping of a segment against the half plane Dot(normal, x) - offset <= 0
 /// (Section 8.1's reference-face clipping). Returns the number of points kept (0, 1 or 2); a point made
 /// by the clip gets vertexIndexA as its A feature. vOut must not alias vIn.
-int32_t ClipSegmentToLine(ClipVertex vOut[2], const ClipVertex vIn[2], const Vec2& normal, float offset,
-                          int32_t vertexIndexA);
+/// (Inline: the polygon manifolds clip twice per contact per step.)
+inline int32_t ClipSegmentToLine(ClipVertex vOut[2], const ClipVertex vIn[2], const Vec2& normal, float offset,
+                                 int32_t vertexIndexA) {
+    int32_t count = 0;
+    const float distance0 = Dot(normal, vIn[0].v) - offset;
+    const float distance1 = Dot(normal, vIn[1].v) - offset;
+    if (distance0 <= 0.0f) vOut[count++] = vIn[0];
+    if (distance1 <= 0.0f) vOut[count++] = vIn[1];
+    if (distance0 * distance1 < 0.0f) {
+        // The ends are on opposite sides: the new point is where the segment crosses the line. It is made
+        // by A's clipping vertex and B's face.
+        const float interp = distance0 / (distance0 - distance1);
+        vOut[count].v = vIn[0].v + interp * (vIn[1].v - vIn[0].v);
+        vOut[count].id.cf.indexA = static_cast<uint8_t>(vertexIndexA);
+        vOut[count].id.cf.indexB = vIn[0].id.cf.indexB;
+        vOut[count].id.cf.typeA = ContactFeature::e_vertex;
+        vOut[count].id.cf.typeB = ContactFeature::e_face;
+        ++count;
+    }
+    return count;
+}
 
 /// True when child indexA of shapeA and child indexB of shapeB overlap (GJK distance, radii included,
 /// below 10 * float epsilon). Counts its Distance call into *statistics when given.

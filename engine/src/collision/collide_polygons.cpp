@@ -3,7 +3,7 @@
 // of the other polygon is the incident edge, and the incident edge is clipped to the reference face's side
 // planes, keeping at most 2 points. Contact IDs name the reference face and incident vertices so that the
 // points keep their identity while the polygons slide.
-#include "tumble/collision.h"
+#include "polygon_collision.h"
 #include "tumble/polygon_shape.h"
 
 #if defined(__SSE2__) || defined(_M_X64)
@@ -117,9 +117,10 @@ struct Features {
 // Clips incident edge `features.incident` of poly2 to reference face `features.edge1` of poly1 (poly1 is B when
 // features.flip) and keeps the points up to `margin` apart beyond the skins. IDs name the reference face and
 // incident vertices (a clipped point: the side plane's vertex and the incident edge), always stored as
-// (A feature, B feature).
-void ClipFaces(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
-               const Transform& xfB, const Features& features, float margin) {
+// (A feature, B feature). With `world`, also the manifold's world form (WorldManifold::Initialize's formulas
+// from the clip points themselves).
+void ClipFaces(Manifold* manifold, WorldManifold* world, const PolygonShape* polyA, const Transform& xfA,
+               const PolygonShape* polyB, const Transform& xfB, const Features& features, float margin) {
     const PolygonShape* poly1 = features.flip ? polyB : polyA;
     const PolygonShape* poly2 = features.flip ? polyA : polyB;
     const Transform& xf1 = features.flip ? xfB : xfA;
@@ -150,13 +151,13 @@ void ClipFaces(Manifold* manifold, const PolygonShape* polyA, const Transform& x
     Vec2 v11 = poly1->m_vertices[iv1];
     Vec2 v12 = poly1->m_vertices[iv2];
 
-    Vec2 localTangent = v12 - v11;
-    localTangent.Normalize();
-    const Vec2 localNormal = Cross(localTangent, 1.0f);
+    // The face's unit normal is the polygon's own (outward, the edge v11 -> v12 turned clockwise); the tangent
+    // runs along the edge.
+    const Vec2 localNormal = poly1->m_normals[edge1];
     const Vec2 planePoint = 0.5f * (v11 + v12);
 
-    const Vec2 tangent = Mul(xf1.q, localTangent);
-    const Vec2 normal = Cross(tangent, 1.0f);
+    const Vec2 normal = Mul(xf1.q, localNormal);
+    const Vec2 tangent = Cross(1.0f, normal);
     v11 = Mul(xf1, v11);
     v12 = Mul(xf1, v12);
 
@@ -173,10 +174,17 @@ void ClipFaces(Manifold* manifold, const PolygonShape* polyA, const Transform& x
     manifold->localNormal = localNormal;
     manifold->localPoint = planePoint;
 
+    // A world point lies midway between the surfaces: from the clip point (on poly2's core) out by half of
+    // (poly1's skin - poly2's skin - its distance from the face).
+    const float radius1 = poly1->m_radius, radius2 = poly2->m_radius;
     int32_t pointCount = 0;
     for (int32_t i = 0; i < maxManifoldPoints; ++i) {
         const float separation = Dot(normal, clipPoints2[i].v) - frontOffset;
         if (separation > cutoff) continue;
+        if (world != nullptr) {
+            world->points[pointCount] = clipPoints2[i].v + (0.5f * (radius1 - radius2 - separation)) * normal;
+            world->separations[pointCount] = separation - totalRadius;
+        }
         ManifoldPoint& cp = manifold->points[pointCount];
         cp.localPoint = MulT(xf2, clipPoints2[i].v);
         cp.normalImpulse = 0.0f;
@@ -192,6 +200,7 @@ void ClipFaces(Manifold* manifold, const PolygonShape* polyA, const Transform& x
         ++pointCount;
     }
     manifold->pointCount = pointCount;
+    if (world != nullptr) world->normal = features.flip ? -normal : normal; // from A to B
 }
 
 // The vertex pair (a, b) as an edge of a polygon of `count` vertices: its first vertex, or -1 when they are not
@@ -241,8 +250,8 @@ bool FeaturesOf(const Manifold& manifold, int32_t countA, int32_t countB, Featur
 
 } // namespace
 
-void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
-                     const Transform& xfB, float margin) {
+void CollidePolygons(Manifold* manifold, WorldManifold* world, const PolygonShape* polyA, const Transform& xfA,
+                     const PolygonShape* polyB, const Transform& xfB, float margin) {
     manifold->pointCount = 0;
     if (polyA->m_count < 3 || polyB->m_count < 3) return; // a polygon whose Set failed has no geometry
     const float totalRadius = polyA->m_radius + polyB->m_radius;
@@ -264,16 +273,27 @@ void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transf
     features.edge1 = features.flip ? edgeB : edgeA;
     features.incident = features.flip ? FindIncidentEdge(polyB, xfB, edgeB, polyA, xfA)
                                       : FindIncidentEdge(polyA, xfA, edgeA, polyB, xfB);
-    ClipFaces(manifold, polyA, xfA, polyB, xfB, features, margin);
+    ClipFaces(manifold, world, polyA, xfA, polyB, xfB, features, margin);
+}
+
+void CollidePolygons(Manifold* manifold, const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
+                     const Transform& xfB, float margin) {
+    CollidePolygons(manifold, nullptr, polyA, xfA, polyB, xfB, margin);
+}
+
+bool CollidePolygonsWithFeatures(Manifold* manifold, WorldManifold* world, const Manifold& previous,
+                                 const PolygonShape* polyA, const Transform& xfA, const PolygonShape* polyB,
+                                 const Transform& xfB, float margin) {
+    if (polyA->m_count < 3 || polyB->m_count < 3) return false;
+    Features features;
+    if (!FeaturesOf(previous, polyA->m_count, polyB->m_count, &features)) return false;
+    ClipFaces(manifold, world, polyA, xfA, polyB, xfB, features, margin);
+    return true;
 }
 
 bool CollidePolygonsWithFeatures(Manifold* manifold, const Manifold& previous, const PolygonShape* polyA,
                                  const Transform& xfA, const PolygonShape* polyB, const Transform& xfB, float margin) {
-    if (polyA->m_count < 3 || polyB->m_count < 3) return false;
-    Features features;
-    if (!FeaturesOf(previous, polyA->m_count, polyB->m_count, &features)) return false;
-    ClipFaces(manifold, polyA, xfA, polyB, xfB, features, margin);
-    return true;
+    return CollidePolygonsWithFeatures(manifold, nullptr, previous, polyA, xfA, polyB, xfB, margin);
 }
 
 } // namespace tumble

@@ -4,6 +4,7 @@
 
 #include <new>
 
+#include "../collision/polygon_collision.h"
 #include "../common/range_checks.h"
 #include "tumble/block_allocator.h"
 #include "tumble/body.h"
@@ -199,13 +200,22 @@ void Contact::UpdateManifold(float speculativeTime, uint32_t stepIndex, Collisio
         constexpr uint32_t featureSearchSteps = 8;
         const uint32_t pairHash =
             static_cast<uint32_t>(m_pairKey) * 0x9e3779b1u ^ static_cast<uint32_t>(m_pairKey >> 32);
-        const bool keepFeatures = m_evaluate == EvaluatePolygons && wasTouching && oldSolver.pointCount > 0 &&
+        const bool keepFeatures = wasTouching && oldSolver.pointCount > 0 &&
                                   ((stepIndex + pairHash) & (featureSearchSteps - 1)) != 0 &&
                                   speculativeTime * speed * static_cast<float>(featureSearchSteps) < linearSlop;
-        if (!keepFeatures ||
-            !CollidePolygonsWithFeatures(&m_solverManifold, oldSolver, static_cast<const PolygonShape*>(m_shapeA), xfA,
-                                         static_cast<const PolygonShape*>(m_shapeB), xfB, margin))
+        // Polygon pairs give the world manifold with the clip (see polygon_collision.h); the others have it
+        // computed from their manifold below.
+        WorldManifold& wm = m_worldManifold; // kept for the solver: the transforms do not change before it
+        const bool polygons = m_evaluate == EvaluatePolygons;
+        if (polygons) {
+            const auto* polygonA = static_cast<const PolygonShape*>(m_shapeA);
+            const auto* polygonB = static_cast<const PolygonShape*>(m_shapeB);
+            if (!keepFeatures ||
+                !CollidePolygonsWithFeatures(&m_solverManifold, &wm, oldSolver, polygonA, xfA, polygonB, xfB, margin))
+                CollidePolygons(&m_solverManifold, &wm, polygonA, xfA, polygonB, xfB, margin);
+        } else {
             m_evaluate(&m_solverManifold, m_shapeA, m_indexA, m_shapeB, m_indexB, xfA, xfB, margin);
+        }
         // Carry over the impulses of points that persist (same contact ID), for warm starting.
         for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
             ManifoldPoint& mp2 = m_solverManifold.points[i];
@@ -229,8 +239,7 @@ void Contact::UpdateManifold(float speculativeTime, uint32_t stepIndex, Collisio
         m_manifold = m_solverManifold;
         m_manifold.pointCount = 0;
         if (m_solverManifold.pointCount > 0) {
-            WorldManifold& wm = m_worldManifold; // kept for the solver: the transforms do not change before it
-            wm.Initialize(&m_solverManifold, xfA, m_radiusA, xfB, m_radiusB);
+            if (!polygons) wm.Initialize(&m_solverManifold, xfA, m_radiusA, xfB, m_radiusB);
             for (int32_t i = 0; i < m_solverManifold.pointCount; ++i) {
                 const float separation = wm.separations[i];
                 if (separation > 0.0f) {
