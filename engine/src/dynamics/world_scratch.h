@@ -22,9 +22,15 @@ class Contact;
 class Joint;
 
 /// A contact of the awake set with a body that was asleep when the step began (it may be woken by this step's
-/// contacts and joints): prepared once the awake set is known.
+/// contacts and joints): its solver indices are known once the awake set is.
 struct ContactFixup {
     int32_t constraint = 0;
+};
+
+/// The solver indices of a contact's bodies (-1: static, or asleep and not woken).
+struct ContactEnds {
+    int32_t indexA = -1;
+    int32_t indexB = -1;
 };
 
 /// One colour's packed contacts: a range of the wide arrays.
@@ -34,14 +40,14 @@ struct ColourRange {
 };
 
 struct WorldScratch {
-    std::vector<Body*> bodies;                  // awake non-static bodies: a body's solver index is its position
-    std::vector<BodyState> states;              // parallel to bodies
-    std::vector<BodySim> sims;                  // parallel to bodies
-    std::vector<Contact*> contacts;             // enabled, non-sensor contacts with solver points of the awake set
-    std::vector<ContactConstraint> constraints; // parallel to contacts
-    std::vector<ContactFixup> contactFixups;    // contacts with a body asleep as the step began
-    std::vector<Joint*> joints;                 // joints of the awake set
-    std::vector<Joint*> anchoredJoints;         // those held by a static body, while the list is made
+    std::vector<Body*> bodies;               // awake non-static bodies: a body's solver index is its position
+    std::vector<BodyState> states;           // parallel to bodies
+    std::vector<BodySim> sims;               // parallel to bodies
+    std::vector<Contact*> contacts;          // enabled, non-sensor contacts with solver points of the awake set
+    std::vector<ContactEnds> contactEnds;    // parallel to contacts
+    std::vector<ContactFixup> contactFixups; // contacts with a body asleep as the step began
+    std::vector<Joint*> joints;              // joints of the awake set
+    std::vector<Joint*> anchoredJoints;      // those held by a static body, while the list is made
     // Islands, for sleep: a union-find forest over solver indices (an island sleeps as a whole).
     std::vector<int32_t> islandParent;
     std::vector<float> islandSleepTime; // per root: the least sleep time of the island's bodies
@@ -51,7 +57,15 @@ struct WorldScratch {
 
     ConstraintGraph graph;
     ColourRange colours[ConstraintGraph::colorCount];
-    std::vector<int32_t> lanes; // per constraint: its packed place (wide index * width + lane), -1 in the overflow
+    // Per contact: its packed place (wide index * width + lane), or -1 - its place in overflowConstraints.
+    std::vector<int32_t> lanes;
+    std::vector<ContactConstraint> overflowConstraints; // the graph's overflow, in its order
+    // What the colours were made from, per contact (solver indices and dynamic bits): when a step's are the
+    // previous step's, so are its colours and lanes, and they are kept (a resting pile re-colours nothing).
+    std::vector<uint64_t> colourKeys;
+    std::vector<uint64_t> previousColourKeys;
+    int32_t colouredBodyCount = -1; // the previous colouring's; -1: none to keep
+    bool colouredPortable = false;  // which lanes it planned
     std::vector<WideContact<simd::FloatW>> wide;
     std::vector<WideContact<simd::FloatWPortable>> widePortable; // when the portable lanes are chosen
     int32_t wideCount = 0;                                       // wide constraints of every colour

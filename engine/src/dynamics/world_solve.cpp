@@ -104,7 +104,7 @@ void JoinIslands(std::vector<int32_t>& parent, int32_t a, int32_t b) {
 
 } // namespace
 
-void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
+void WorldSolver::BuildIslands(World* world) {
     WorldScratch& s = *world->m_scratch;
     ContactManager& manager = world->m_contactManager;
     // Reserve for this world's counts, growing geometrically: the buffers stop allocating once the counts stop
@@ -116,7 +116,7 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
     Reserve(&s.states, maxBodies);
     Reserve(&s.sims, maxBodies);
     Reserve(&s.contacts, maxContacts);
-    Reserve(&s.constraints, maxContacts);
+    Reserve(&s.contactEnds, maxContacts);
     Reserve(&s.contactFixups, maxContacts);
     Reserve(&s.lanes, maxContacts);
     Reserve(&s.joints, maxJoints);
@@ -128,7 +128,7 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
     Reserve(&s.bulletBodies, maxBodies);
     s.bodies.clear();
     s.contacts.clear();
-    s.constraints.clear();
+    s.contactEnds.clear();
     s.contactFixups.clear();
     s.joints.clear();
     s.islandParent.clear();
@@ -150,15 +150,11 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
         join(body);
         s.stack.push_back(body);
     };
-    // On one worker each contact is prepared as the walk meets it, while it and its bodies are in the cache; on
-    // several, afterwards in parallel (the PrepareContacts stage). The same constraints either way.
-    const auto prepare = [world, prepareNow](std::size_t k) {
-        if (prepareNow != nullptr) PrepareContact(world, *prepareNow, k);
-    };
+    // A contact's solver indices are those of its bodies now; a fixup brings them up to date at the end.
     const auto addContact = [&s](Contact* contact) {
         contact->m_flags |= Contact::e_islandFlag;
         s.contacts.push_back(contact);
-        s.constraints.emplace_back();
+        s.contactEnds.push_back({contact->m_bodyA->m_islandIndex, contact->m_bodyB->m_islandIndex});
     };
 
     // The awake set as the step begins: every awake, enabled, non-static body. Static bodies have no state and do
@@ -178,7 +174,7 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
 
     // The narrow phase's contacts with points (speculative points are solved too). Touching ones join islands and
     // wake what they touch; one with a body that was asleep joins its islands at the end, once it is known whether
-    // that body wakes. The constraints are prepared afterwards, on the workers (PrepareContacts).
+    // that body wakes. The constraints are prepared once the colours are known (PrepareContacts).
     const std::vector<Contact*>& solverContacts = manager.m_solverContacts;
     const std::size_t solverContactCount = solverContacts.size();
     for (std::size_t i = 0; i < solverContactCount; ++i) {
@@ -200,10 +196,9 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
         if (settledA && settledB) {
             if (awakeA && awakeB && contact->IsTouching())
                 JoinIslands(s.islandParent, bodyA->m_islandIndex, bodyB->m_islandIndex);
-            prepare(s.constraints.size() - 1);
             continue;
         }
-        s.contactFixups.push_back({static_cast<int32_t>(s.constraints.size()) - 1});
+        s.contactFixups.push_back({static_cast<int32_t>(s.contacts.size()) - 1});
         if (contact->IsTouching()) {
             wakeIfTied(bodyA);
             wakeIfTied(bodyB);
@@ -247,7 +242,7 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
             Contact* contact = ce->contact;
             if ((contact->m_flags & (solverContactMask | Contact::e_islandFlag)) != solverContactFlags) continue;
             addContact(contact);
-            s.contactFixups.push_back({static_cast<int32_t>(s.constraints.size()) - 1});
+            s.contactFixups.push_back({static_cast<int32_t>(s.contacts.size()) - 1});
             if (contact->IsTouching()) wakeIfTied(ce->other);
         }
         for (JointEdge* je = b->m_jointList; je != nullptr; je = je->next) {
@@ -265,9 +260,9 @@ void WorldSolver::BuildIslands(World* world, const StepContext* prepareNow) {
         Contact* contact = s.contacts[k];
         const Body* bodyA = contact->m_bodyA;
         const Body* bodyB = contact->m_bodyB;
+        s.contactEnds[k] = {bodyA->m_islandIndex, bodyB->m_islandIndex};
         if (contact->IsTouching() && inAwakeSet(bodyA) && inAwakeSet(bodyB))
             JoinIslands(s.islandParent, bodyA->m_islandIndex, bodyB->m_islandIndex);
-        prepare(k);
     }
     for (const Joint* joint : s.joints) {
         if (inAwakeSet(joint->m_bodyA) && inAwakeSet(joint->m_bodyB))
@@ -322,27 +317,71 @@ void WorldSolver::PrepareBodies(World* world, StepContext* context, int32_t begi
     }
 }
 
-void WorldSolver::PrepareContact(World* world, const StepContext& context, std::size_t k) {
-    WorldScratch& s = *world->m_scratch;
+void WorldSolver::PrepareContact(World* world, const StepContext& context, std::size_t k, ContactConstraint* out) {
+    const WorldScratch& s = *world->m_scratch;
     const Contact* contact = s.contacts[k];
-    const Body* bodyA = contact->m_bodyA;
-    const Body* bodyB = contact->m_bodyB;
-    const int32_t indexA = bodyA->m_islandIndex, indexB = bodyB->m_islandIndex;
+    const ContactEnds ends = s.contactEnds[k];
     PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
-                             SideOf(bodyA, indexA >= 0), indexA, SideOf(bodyB, indexB >= 0), indexB, &s.constraints[k]);
+                             SideOf(contact->m_bodyA, ends.indexA >= 0), ends.indexA,
+                             SideOf(contact->m_bodyB, ends.indexB >= 0), ends.indexB, out);
+}
+
+void WorldSolver::PrefetchContact(const World* world, std::size_t k, int32_t ahead, int32_t end) {
+    const WorldScratch& s = *world->m_scratch;
+    const int32_t n = static_cast<int32_t>(k);
+    if (n + 2 * ahead < end) PrefetchBytes(s.contacts[k + 2 * static_cast<std::size_t>(ahead)], sizeof(Contact));
+    if (n + ahead < end) {
+        const Contact* next = s.contacts[k + static_cast<std::size_t>(ahead)];
+        PrefetchBytes(next->m_bodyA, 2 * cacheLineBytes);
+        PrefetchBytes(next->m_bodyB, 2 * cacheLineBytes);
+    }
+}
+
+namespace {
+
+/// Contacts [begin, end): each one's constraint, prepared into its lane or its overflow place.
+template <typename W>
+void PrepareContactsInto(World* world, WorldScratch& s, std::vector<WideContact<W>>& wide, const StepContext& context,
+                         int32_t begin, int32_t end) {
+    constexpr int32_t width = W::width;
+    for (int32_t n = begin; n < end; ++n) {
+        const std::size_t k = static_cast<std::size_t>(n);
+        WorldSolver::PrefetchContact(world, k, 4, end);
+        const int32_t place = s.lanes[k];
+        if (place < 0) {
+            WorldSolver::PrepareContact(world, context, k,
+                                        &s.overflowConstraints[static_cast<std::size_t>(-1 - place)]);
+            continue;
+        }
+        ContactConstraint local;
+        WorldSolver::PrepareContact(world, context, k, &local);
+        WideContactSolver<W>::WriteLane(local, place % width, wide.data() + place / width);
+    }
+}
+
+/// The solve's impulses of contact k, from its lane or its overflow place.
+template <typename W>
+ContactImpulses ImpulsesOfContact(const WorldScratch& s, const std::vector<WideContact<W>>& wide, std::size_t k) {
+    constexpr int32_t width = W::width;
+    const int32_t place = s.lanes[k];
+    if (place < 0) return ImpulsesOf(s.overflowConstraints[static_cast<std::size_t>(-1 - place)]);
+    return WideContactSolver<W>::ReadLane(wide[static_cast<std::size_t>(place / width)], place % width);
+}
+
+} // namespace
+
+ContactImpulses WorldSolver::ImpulsesOfContact(const World* world, std::size_t k) {
+    const WorldScratch& s = *world->m_scratch;
+    return world->m_portableLanes ? tumble::ImpulsesOfContact(s, s.widePortable, k)
+                                  : tumble::ImpulsesOfContact(s, s.wide, k);
 }
 
 void WorldSolver::PrepareContacts(World* world, const StepContext& context, int32_t begin, int32_t end) {
     WorldScratch& s = *world->m_scratch;
-    for (int32_t n = begin; n < end; ++n) {
-        const std::size_t k = static_cast<std::size_t>(n);
-        if (n + 8 < end) PrefetchBytes(s.contacts[k + 8], sizeof(Contact));
-        if (n + 4 < end) {
-            PrefetchBytes(s.contacts[k + 4]->m_bodyA, 2 * cacheLineBytes);
-            PrefetchBytes(s.contacts[k + 4]->m_bodyB, 2 * cacheLineBytes);
-        }
-        PrepareContact(world, context, k);
-    }
+    if (world->m_portableLanes)
+        PrepareContactsInto(world, s, s.widePortable, context, begin, end);
+    else
+        PrepareContactsInto(world, s, s.wide, context, begin, end);
 }
 
 void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
@@ -350,46 +389,76 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
     for (Joint* joint : s.joints)
         PrepareJoint(joint, context);
 
-    // The contacts were prepared by the island search; colour them (the states say which bodies are dynamic),
-    // then plan each colour's SIMD lanes. Newest first: colours are solved in turn, and a structure built from
-    // the ground up has its top contacts newest, so the ground's come last in each iteration (the large
-    // pyramid's top box drifts 0.059 m so, 0.134 m oldest first).
-    const int32_t contactCount = static_cast<int32_t>(s.constraints.size());
-    s.graph.Reset(context->bodyCount);
-    for (int32_t i = contactCount - 1; i >= 0; --i) {
-        const ContactConstraint& cc = s.constraints[static_cast<std::size_t>(i)];
-        const int32_t indexA = cc.indexA, indexB = cc.indexB;
-        const bool dynamicA = indexA >= 0 && (context->states[indexA].flags & e_stateDynamic) != 0;
-        const bool dynamicB = indexB >= 0 && (context->states[indexB].flags & e_stateDynamic) != 0;
-        s.graph.Add(i, indexA, dynamicA, indexB, dynamicB);
+    // Colour the contacts (the states say which bodies are dynamic), then plan each colour's SIMD lanes. Newest
+    // first: colours are solved in turn, and a structure built from the ground up has its top contacts newest, so
+    // the ground's come last in each iteration (the large pyramid's top box drifts 0.059 m so, 0.134 m oldest
+    // first). The colours depend on nothing but each contact's solver indices and dynamic bits, in order: when
+    // those are the previous step's, so are the colours and lanes, and they are kept.
+    const int32_t contactCount = static_cast<int32_t>(s.contacts.size());
+    const auto dynamicBit = [context](int32_t index) -> uint64_t {
+        return index >= 0 && (context->states[index].flags & e_stateDynamic) != 0 ? 1u : 0u;
+    };
+    s.colourKeys.resize(static_cast<std::size_t>(contactCount));
+    for (int32_t i = 0; i < contactCount; ++i) {
+        const ContactEnds ends = s.contactEnds[static_cast<std::size_t>(i)];
+        s.colourKeys[static_cast<std::size_t>(i)] =
+            uint64_t(static_cast<uint32_t>(ends.indexA)) << 33 | dynamicBit(ends.indexA) << 32 |
+            uint64_t(static_cast<uint32_t>(ends.indexB)) << 1 | dynamicBit(ends.indexB);
+    }
+    const bool portable = world->m_portableLanes;
+    const bool keep = s.colouredBodyCount == context->bodyCount && s.colouredPortable == portable &&
+                      s.colourKeys == s.previousColourKeys;
+    s.colourKeys.swap(s.previousColourKeys);
+    if (!keep) {
+        s.graph.Reset(context->bodyCount);
+        for (int32_t i = contactCount - 1; i >= 0; --i) {
+            const ContactEnds ends = s.contactEnds[static_cast<std::size_t>(i)];
+            s.graph.Add(i, ends.indexA, dynamicBit(ends.indexA) != 0, ends.indexB, dynamicBit(ends.indexB) != 0);
+        }
+        s.colouredBodyCount = context->bodyCount;
+        s.colouredPortable = portable;
     }
 
-    // Each coloured constraint's packed place (wide index * width + lane), or -1 for the overflow. The lanes are
-    // cleared and written by the ClearLanes and WriteLanes stages, in the constraints' own order, so that the
-    // reads are sequential and the scattered accesses are writes.
-    const auto plan = [&s, contactCount](auto* wide) {
+    // Each contact's packed place (wide index * width + lane), or its place in the overflow's array. The lanes are
+    // written by the PrepareContacts stage, in the contacts' own order, so that the reads are sequential and the
+    // scattered accesses are writes; the colours' unused last lanes are emptied here.
+    const auto plan = [&s, contactCount, keep](auto* wide) {
         using Wide = typename std::remove_reference_t<decltype(*wide)>::value_type;
         using Solver = WideContactSolver<decltype(Wide::invMassA)>;
         constexpr int32_t width = decltype(Wide::invMassA)::width;
-        s.lanes.assign(static_cast<std::size_t>(contactCount), -1);
-        int32_t begin = 0;
-        for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
-            const std::vector<int32_t>& order = s.graph.Colour(c);
-            const int32_t count = static_cast<int32_t>(order.size());
-            s.colours[c].begin = begin;
-            s.colours[c].count = Solver::WideCount(count);
-            for (int32_t k = 0; k < count; ++k)
-                s.lanes[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = begin * width + k;
-            begin += s.colours[c].count;
+        if (!keep) {
+            s.lanes.assign(static_cast<std::size_t>(contactCount), -1);
+            int32_t begin = 0;
+            for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
+                const std::vector<int32_t>& order = s.graph.Colour(c);
+                const int32_t count = static_cast<int32_t>(order.size());
+                s.colours[c].begin = begin;
+                s.colours[c].count = Solver::WideCount(count);
+                for (int32_t k = 0; k < count; ++k)
+                    s.lanes[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = begin * width + k;
+                begin += s.colours[c].count;
+            }
+            const std::vector<int32_t>& overflow = s.graph.Overflow();
+            for (std::size_t k = 0; k < overflow.size(); ++k)
+                s.lanes[static_cast<std::size_t>(overflow[k])] = -1 - static_cast<int32_t>(k);
+            Reserve(wide, static_cast<std::size_t>(begin));
+            wide->resize(static_cast<std::size_t>(begin));
+            s.wideCount = begin;
         }
-        Reserve(wide, static_cast<std::size_t>(begin));
-        wide->resize(static_cast<std::size_t>(begin));
-        s.wideCount = begin;
+        for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
+            const int32_t used = static_cast<int32_t>(s.graph.Colour(c).size());
+            if (used % width == 0) continue;
+            Wide* last = wide->data() + s.colours[c].begin + s.colours[c].count - 1;
+            for (int32_t lane = used % width; lane < width; ++lane)
+                Solver::ClearLane(lane, last);
+        }
     };
-    if (world->m_portableLanes)
+    if (portable)
         plan(&s.widePortable);
     else
         plan(&s.wide);
+    Reserve(&s.overflowConstraints, s.graph.Overflow().size());
+    s.overflowConstraints.resize(s.graph.Overflow().size());
 }
 
 void WorldSolver::IntegrateVelocities(StepContext* context, int32_t begin, int32_t end) {
@@ -424,22 +493,22 @@ namespace {
 
 // The joints, then the overflow's contacts: one block, before the colours, as they may share bodies.
 void JointsAndOverflow(WorldScratch& s, StepContext* context, int32_t pass) {
-    const std::vector<int32_t>& overflow = s.graph.Overflow();
-    const int32_t overflowCount = static_cast<int32_t>(overflow.size());
+    ContactConstraint* overflow = s.overflowConstraints.data();
+    const int32_t overflowCount = static_cast<int32_t>(s.overflowConstraints.size());
     switch (pass) {
         case 0:
             for (Joint* joint : s.joints)
                 WarmStartJoint(joint, context);
-            WarmStartContacts(context, s.constraints.data(), overflow.data(), overflowCount);
+            WarmStartContacts(context, overflow, overflowCount);
             break;
         case 1:
         case 2:
             for (Joint* joint : s.joints)
                 SolveJoint(joint, context, pass == 1);
-            SolveContacts(context, s.constraints.data(), overflow.data(), overflowCount, pass == 1);
+            SolveContacts(context, overflow, overflowCount, pass == 1);
             break;
         default:
-            ApplyContactRestitution(context, s.constraints.data(), overflow.data(), overflowCount);
+            ApplyContactRestitution(context, overflow, overflowCount);
             break;
     }
 }
@@ -466,52 +535,20 @@ void ColourBlock(WorldScratch& s, std::vector<WideContact<W>>& wide, StepContext
     }
 }
 
-template <typename W>
-void ClearLanes(std::vector<WideContact<W>>& wide, int32_t begin, int32_t end) {
-    WideContactSolver<W>::Clear(wide.data() + begin, end - begin);
-}
-
-template <typename W>
-void WriteLanes(WorldScratch& s, std::vector<WideContact<W>>& wide, int32_t begin, int32_t end) {
-    constexpr int32_t width = W::width;
-    for (int32_t i = begin; i < end; ++i) {
-        const int32_t place = s.lanes[static_cast<std::size_t>(i)];
-        if (place < 0) continue;
-        WideContactSolver<W>::WriteLane(s.constraints[static_cast<std::size_t>(i)], place % width,
-                                        wide.data() + place / width);
-    }
-}
-
-/// The impulses of coloured constraints [begin, end), back from their lanes.
-template <typename W>
-void ReadLanes(WorldScratch& s, const std::vector<WideContact<W>>& wide, int32_t begin, int32_t end) {
-    constexpr int32_t width = W::width;
-    for (int32_t i = begin; i < end; ++i) {
-        const int32_t place = s.lanes[static_cast<std::size_t>(i)];
-        if (place >= 0)
-            WideContactSolver<W>::ReadLane(wide[static_cast<std::size_t>(place / width)], place % width,
-                                           &s.constraints[static_cast<std::size_t>(i)]);
-    }
-}
-
 } // namespace
 
 void WorldSolver::StoreImpulses(World* world, int32_t begin, int32_t end) {
     WorldScratch& s = *world->m_scratch;
-    if (world->m_portableLanes)
-        ReadLanes(s, s.widePortable, begin, end);
-    else
-        ReadLanes(s, s.wide, begin, end);
     for (int32_t n = begin; n < end; ++n) {
         const std::size_t i = static_cast<std::size_t>(n);
         if (n + 8 < end) PrefetchBytes(s.contacts[i + 8], sizeof(Contact));
         Contact* contact = s.contacts[i];
         contact->m_flags &= ~Contact::e_islandFlag; // here rather than in a pass of its own: one visit per contact
         Manifold& manifold = contact->m_solverManifold;
-        const ContactConstraint& cc = s.constraints[i];
+        const ContactImpulses impulses = ImpulsesOfContact(world, i);
         for (int32_t j = 0; j < manifold.pointCount; ++j) {
-            manifold.points[j].normalImpulse = cc.points[j].normalImpulse;
-            manifold.points[j].tangentImpulse = cc.points[j].tangentImpulse;
+            manifold.points[j].normalImpulse = impulses.normal[j];
+            manifold.points[j].tangentImpulse = impulses.tangent[j];
         }
         // The program's manifold holds the touching subset, in the same order.
         Manifold& touching = contact->m_manifold;
@@ -604,18 +641,6 @@ void WorldSolver::ExecuteStage(const Stage& stage, int32_t begin, int32_t end, i
         case SolverStageKind::prepareContacts:
             PrepareContacts(world, *context, begin, end);
             break;
-        case SolverStageKind::clearLanes:
-            if (portable)
-                ClearLanes(s.widePortable, begin, end);
-            else
-                ClearLanes(s.wide, begin, end);
-            break;
-        case SolverStageKind::writeLanes:
-            if (portable)
-                WriteLanes(s, s.widePortable, begin, end);
-            else
-                WriteLanes(s, s.wide, begin, end);
-            break;
         case SolverStageKind::integrateVelocities:
             IntegrateVelocities(context, begin, end);
             break;
@@ -662,8 +687,6 @@ void WorldSolver::StageComplete(const Stage& stage, void* runContext) {
     switch (stage.kind) {
         case SolverStageKind::prepareBodies:
         case SolverStageKind::prepareContacts:
-        case SolverStageKind::clearLanes:
-        case SolverStageKind::writeLanes:
             p->prepare += ms;
             break;
         case SolverStageKind::integrateVelocities:
@@ -709,7 +732,7 @@ void WorldSolver::ReportPostSolve(World* world, const StepContext& context) {
     for (std::size_t i = 0; i < count; ++i) {
         Contact* contact = s.contacts[i];
         if (!contact->IsTouching()) continue; // speculative only: the program never saw it begin
-        const ContactConstraint& cc = s.constraints[i];
+        const ContactImpulses impulses = ImpulsesOfContact(world, i);
         const Manifold& all = contact->m_solverManifold;
         const Manifold& touching = contact->m_manifold;
         // The impulses of the touching points, over the whole step.
@@ -719,8 +742,8 @@ void WorldSolver::ReportPostSolve(World* world, const StepContext& context) {
             while (j < all.pointCount && all.points[j].id.key != touching.points[k].id.key)
                 ++j;
             const bool found = j < all.pointCount;
-            impulse.normalImpulses[k] = found ? cc.points[j].totalNormalImpulse : 0.0f;
-            impulse.tangentImpulses[k] = found ? cc.points[j].totalTangentImpulse : 0.0f;
+            impulse.normalImpulses[k] = found ? impulses.totalNormal[j] : 0.0f;
+            impulse.tangentImpulses[k] = found ? impulses.totalTangent[j] : 0.0f;
         }
         listener->PostSolve(contact, &impulse);
     }
@@ -812,7 +835,7 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
     WorldScratch& s = *world->m_scratch;
     const TaskSystem* tasks = world->m_taskSystem.workerCount > 1 ? &world->m_taskSystem : nullptr;
     const int32_t workers = tasks != nullptr ? tasks->workerCount : 1;
-    BuildIslands(world, tasks == nullptr ? &context : nullptr);
+    BuildIslands(world);
     profile->islands = timer.Lap();
 
     const int32_t bodyCount = static_cast<int32_t>(s.bodies.size());
@@ -824,27 +847,24 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
     context.bodyCount = bodyCount;
     StageRun run{world, &context, profile, &timer};
 
-    // The bodies' states and the contacts' constraints, in parallel; then, on this thread, the joints' preparation
-    // and the colours.
+    // The bodies' states, in parallel; then, on this thread, the joints' preparation and the colours.
     StageList& stages = s.stages;
     stages.Clear();
     stages.Add(SolverStageKind::prepareBodies, 0, bodyCount, 64, workers);
-    if (tasks != nullptr)
-        stages.Add(SolverStageKind::prepareContacts, 0, static_cast<int32_t>(s.contacts.size()), 32, workers);
     RunStages(stages, &ExecuteStage, &StageComplete, &run, tasks);
     PrepareConstraints(world, &context);
     profile->prepare += timer.Lap();
 
-    // The rest of the soft step as one run of stages: every worker goes through them in this order.
-    const int32_t contactCount = static_cast<int32_t>(s.constraints.size());
+    // The rest of the soft step as one run of stages, every worker going through them in this order: the
+    // contacts' constraints into their lanes, then the substeps.
+    const int32_t contactCount = static_cast<int32_t>(s.contacts.size());
     const bool jointsOrOverflow = !s.joints.empty() || !s.graph.Overflow().empty();
     const auto addColours = [&](int32_t kind) {
         for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c)
             if (s.colours[c].count > 0) stages.Add(kind, c, s.colours[c].count, 4, workers);
     };
     stages.Clear();
-    stages.Add(SolverStageKind::clearLanes, 0, s.wideCount, 16, workers);
-    stages.Add(SolverStageKind::writeLanes, 0, contactCount, 64, workers);
+    stages.Add(SolverStageKind::prepareContacts, 0, contactCount, 32, workers);
     for (int32_t i = 0; i < subStepCount; ++i) {
         stages.Add(SolverStageKind::integrateVelocities, 0, bodyCount, 64, workers);
         if (jointsOrOverflow) stages.Add(SolverStageKind::warmStartJoints, 0, 1, 1, workers);
@@ -855,7 +875,7 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
         if (jointsOrOverflow) stages.Add(SolverStageKind::relaxJoints, 0, 1, 1, workers);
         addColours(SolverStageKind::relaxColour);
     }
-    if (!s.graph.Overflow().empty()) stages.Add(SolverStageKind::restitutionOverflow, 0, 1, 1, workers);
+    if (!s.overflowConstraints.empty()) stages.Add(SolverStageKind::restitutionOverflow, 0, 1, 1, workers);
     addColours(SolverStageKind::restitutionColour);
     stages.Add(SolverStageKind::storeImpulses, 0, contactCount, 64, workers);
     stages.Add(SolverStageKind::finalizeBodies, 0, bodyCount, 64, workers);

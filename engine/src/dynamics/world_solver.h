@@ -24,8 +24,6 @@ namespace SolverStageKind {
 enum : int32_t {
     prepareBodies,
     prepareContacts,
-    clearLanes,
-    writeLanes,
     integrateVelocities,
     warmStartJoints, // the joints, then the overflow's contacts: one block
     warmStartColour,
@@ -55,11 +53,9 @@ struct WorldSolver {
 
     /// The awake set: the awake bodies, the narrow phase's contacts with points and the joints between them,
     /// plus the sleeping islands that touching contacts and joints wake; gives each body its solver index and
-    /// joins islands (a union-find forest, for sleep). The contacts' constraints are prepared after it, on the
-    /// workers (PrepareContacts).
-    /// prepareNow: prepare each contact's constraint during the walk with this context (one worker); null: leave
-    /// them to the PrepareContacts stage.
-    static void BuildIslands(World* world, const StepContext* prepareNow);
+    /// joins islands (a union-find forest, for sleep). The contacts' constraints are prepared once they are
+    /// coloured (PrepareConstraints, then the PrepareContacts stage).
+    static void BuildIslands(World* world);
     /// The narrow phase (narrow_phase.cpp): the contacts' new manifolds on every worker, then the filter,
     /// destruction, waking and the listener on the calling thread; leaves ContactManager::m_solverContacts.
     static void Collide(World* world);
@@ -70,8 +66,12 @@ struct WorldSolver {
     // Stages of Step (world_solve.cpp). Those with a range run on blocks of solver indices (bodies) or of
     // constraints, on any worker; the others run on the calling thread.
     static void PrepareBodies(World* world, StepContext* context, int32_t begin, int32_t end);
-    static void PrepareContact(World* world, const StepContext& context, std::size_t k);
     static void PrepareContacts(World* world, const StepContext& context, int32_t begin, int32_t end);
+    /// Contact k of the awake set's constraint; prefetches contact k + 2 ahead and the bodies of k + ahead.
+    static void PrepareContact(World* world, const StepContext& context, std::size_t k, ContactConstraint* out);
+    static void PrefetchContact(const World* world, std::size_t k, int32_t ahead, int32_t end);
+    /// Contact k's impulses after the solve, from its lane or its overflow place.
+    static ContactImpulses ImpulsesOfContact(const World* world, std::size_t k);
     static void PrepareConstraints(World* world, StepContext* context);
     static void IntegrateVelocities(StepContext* context, int32_t begin, int32_t end);
     static void IntegratePositions(StepContext* context, int32_t begin, int32_t end);

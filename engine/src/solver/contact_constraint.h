@@ -7,8 +7,8 @@
 // the narrow phase runs once per step however many substeps there are. Friction is the same row along the
 // tangent, clamped to friction * the normal impulse; restitution is applied once after the substeps.
 //
-// These are the scalar constraints: every contact is prepared into one, the colours' contacts are then packed
-// into SIMD lanes (contact_solver_wide.h) and the overflow is solved from these directly.
+// These are the scalar constraints: every contact is prepared into one, which goes straight into its colour's SIMD
+// lane (contact_solver_wide.h) or, for the overflow, into an array solved by the functions below.
 #pragma once
 
 #include <cstdint>
@@ -69,11 +69,30 @@ void PrepareContactConstraint(const Contact* contact, const Manifold& manifold, 
                               const StepContext& context, const ContactSide& a, int32_t indexA, const ContactSide& b,
                               int32_t indexB, ContactConstraint* constraint);
 
-// The scalar solver, for the overflow (contacts that fit no colour). The relax pass (useBias false) ends a
-// substep: it adds each point's accumulated impulse to its step total.
-void WarmStartContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count);
-void SolveContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count,
-                   bool useBias);
-void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count);
+/// What the solve leaves of a constraint's points: the last substep's impulses (to warm start the next step) and
+/// the totals over the step (for PostSolve).
+struct ContactImpulses {
+    float normal[maxManifoldPoints] = {};
+    float tangent[maxManifoldPoints] = {};
+    float totalNormal[maxManifoldPoints] = {};
+    float totalTangent[maxManifoldPoints] = {};
+};
+
+inline ContactImpulses ImpulsesOf(const ContactConstraint& constraint) {
+    ContactImpulses impulses;
+    for (int32_t j = 0; j < maxManifoldPoints; ++j) {
+        impulses.normal[j] = constraint.points[j].normalImpulse;
+        impulses.tangent[j] = constraint.points[j].tangentImpulse;
+        impulses.totalNormal[j] = constraint.points[j].totalNormalImpulse;
+        impulses.totalTangent[j] = constraint.points[j].totalTangentImpulse;
+    }
+    return impulses;
+}
+
+// The scalar solver, for the overflow (contacts that fit no colour), constraints [0, count) in order. The relax
+// pass (useBias false) ends a substep: it adds each point's accumulated impulse to its step total.
+void WarmStartContacts(StepContext* context, ContactConstraint* constraints, int32_t count);
+void SolveContacts(StepContext* context, ContactConstraint* constraints, int32_t count, bool useBias);
+void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, int32_t count);
 
 } // namespace tumble

@@ -74,9 +74,9 @@ struct LocalBodies {
 
 } // namespace
 
-void WarmStartContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count) {
+void WarmStartContacts(StepContext* context, ContactConstraint* constraints, int32_t count) {
     for (int32_t i = 0; i < count; ++i) {
-        ContactConstraint& cc = constraints[order[i]];
+        ContactConstraint& cc = constraints[i];
         LocalBodies bodies(context, cc);
         BodyState& A = *bodies.A;
         BodyState& B = *bodies.B;
@@ -93,12 +93,11 @@ void WarmStartContacts(StepContext* context, ContactConstraint* constraints, con
     }
 }
 
-void SolveContacts(StepContext* context, ContactConstraint* constraints, const int32_t* order, int32_t count,
-                   bool useBias) {
+void SolveContacts(StepContext* context, ContactConstraint* constraints, int32_t count, bool useBias) {
     const float inv_h = context->inv_h;
     const float maxPush = context->maxContactPushSpeed;
     for (int32_t i = 0; i < count; ++i) {
-        ContactConstraint& cc = constraints[order[i]];
+        ContactConstraint& cc = constraints[i];
         LocalBodies bodies(context, cc);
         BodyState& A = *bodies.A;
         BodyState& B = *bodies.B;
@@ -168,10 +167,9 @@ void SolveContacts(StepContext* context, ContactConstraint* constraints, const i
     }
 }
 
-void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, const int32_t* order,
-                             int32_t count) {
+void ApplyContactRestitution(StepContext* context, ContactConstraint* constraints, int32_t count) {
     for (int32_t i = 0; i < count; ++i) {
-        ContactConstraint& cc = constraints[order[i]];
+        ContactConstraint& cc = constraints[i];
         if (cc.restitution == 0.0f) continue;
         LocalBodies bodies(context, cc);
         BodyState& A = *bodies.A;

@@ -156,15 +156,11 @@ inline float GetLane(const W& w, int lane) {
 } // namespace
 
 template <typename W>
-void WideContactSolver<W>::Clear(WideContact<W>* out, int32_t wideCount) {
-    for (int32_t wi = 0; wi < wideCount; ++wi) {
-        WideContact<W>& wc = out[wi];
-        std::memset(static_cast<void*>(&wc), 0, sizeof(WideContact<W>));
-        for (int lane = 0; lane < W::width; ++lane) {
-            wc.indexA[lane] = -1;
-            wc.indexB[lane] = -1;
-        }
-    }
+void WideContactSolver<W>::ClearLane(int lane, WideContact<W>* out) {
+    ContactConstraint empty;            // no bodies (-1), every value zero
+    empty.restitutionThreshold = -0.0f; // stored negated: +0 in the lane
+    empty.softness.massScale = 0.0f;
+    WriteLane(empty, lane, out);
 }
 
 template <typename W>
@@ -204,15 +200,16 @@ void WideContactSolver<W>::WriteLane(const ContactConstraint& cc, int lane, Wide
 }
 
 template <typename W>
-void WideContactSolver<W>::ReadLane(const WideContact<W>& wc, int lane, ContactConstraint* cc) {
+ContactImpulses WideContactSolver<W>::ReadLane(const WideContact<W>& wc, int lane) {
+    ContactImpulses impulses;
     for (int j = 0; j < 2; ++j) {
         const WidePoint<W>& wp = wc.points[j];
-        ContactConstraintPoint& cp = cc->points[j];
-        cp.normalImpulse = GetLane(wp.normalImpulse, lane);
-        cp.tangentImpulse = GetLane(wp.tangentImpulse, lane);
-        cp.totalNormalImpulse = GetLane(wp.totalNormalImpulse, lane);
-        cp.totalTangentImpulse = GetLane(wp.totalTangentImpulse, lane);
+        impulses.normal[j] = GetLane(wp.normalImpulse, lane);
+        impulses.tangent[j] = GetLane(wp.tangentImpulse, lane);
+        impulses.totalNormal[j] = GetLane(wp.totalNormalImpulse, lane);
+        impulses.totalTangent[j] = GetLane(wp.totalTangentImpulse, lane);
     }
+    return impulses;
 }
 
 template <typename W>

@@ -38,17 +38,16 @@ struct WideContact {
     WidePoint<W> points[2];
 };
 
-/// The solver stages on packed lanes. WriteLane copies a prepared constraint in, ReadLane copies its impulses
-/// back, so that the step's other stages see one kind of constraint.
+/// The solver stages on packed lanes. WriteLane puts a prepared constraint in, ReadLane gives its impulses back.
 template <typename W>
 struct WideContactSolver {
     static int32_t WideCount(int32_t count) { return (count + W::width - 1) / W::width; }
-    /// Empties wideCount packed constraints (no body, no mass, no impulse), for WriteLane to fill.
-    static void Clear(WideContact<W>* out, int32_t wideCount);
+    /// Empties lane `lane` of a packed constraint (no body, no mass, no impulse): a colour's last lanes.
+    static void ClearLane(int lane, WideContact<W>* out);
     /// Copies one prepared constraint into lane `lane` of a packed one.
     static void WriteLane(const ContactConstraint& constraint, int lane, WideContact<W>* out);
-    /// Copies the impulses of lane `lane` of a packed constraint back into the constraint it came from.
-    static void ReadLane(const WideContact<W>& in, int lane, ContactConstraint* constraint);
+    /// The impulses of lane `lane` of a packed constraint.
+    static ContactImpulses ReadLane(const WideContact<W>& in, int lane);
     static void WarmStart(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
     static void Solve(StepContext* context, WideContact<W>* contacts, int32_t wideCount, bool useBias);
     static void Restitution(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
