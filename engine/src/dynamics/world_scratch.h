@@ -59,6 +59,7 @@ struct WorldScratch {
     ColourRange colours[ConstraintGraph::colorCount];
     // Per contact: its packed place (wide index * width + lane), or -1 - its place in overflowConstraints.
     std::vector<int32_t> lanes;
+    std::vector<int32_t> laneContacts; // per packed place: its contact, or -1 (a colour's unused last lanes)
     std::vector<ContactConstraint> overflowConstraints; // the graph's overflow, in its order
     // What the colours were made from, per contact (solver indices and dynamic bits): when a step's are the
     // previous step's, so are its colours and lanes, and they are kept (a resting pile re-colours nothing).

@@ -64,17 +64,21 @@ SolverBodyRef WorldSolver::SolverBodyRefOf(const Body* body) {
     return ref;
 }
 
-ContactSide WorldSolver::SideOf(const Body* body, bool inAwakeSet) {
+ContactSide WorldSolver::SideOf(const StepContext& context, const Body* body, int32_t index) {
     ContactSide side;
-    side.center = body->m_sweep.c;
-    side.inAwakeSet = inAwakeSet;
-    if (!inAwakeSet) return side; // static or asleep: immovable here, at rest
-    side.v = body->m_linearVelocity;
-    side.w = body->m_angularVelocity;
-    if (body->m_type == dynamicBody) {
-        side.invMass = body->m_invMass;
-        side.invI = body->m_invI;
+    side.inAwakeSet = index >= 0;
+    if (index < 0) {
+        side.center = body->m_sweep.c; // static or asleep: immovable here, at rest
+        return side;
     }
+    // The body's copies in the solver's arrays (PrepareBodies): contiguous, where the body is not.
+    const BodySim& sim = context.sims[index];
+    const BodyState& state = context.states[index];
+    side.center = sim.center0;
+    side.v = state.v;
+    side.w = state.w;
+    side.invMass = sim.invMass; // zero for a kinematic body
+    side.invI = sim.invI;
     return side;
 }
 
@@ -322,40 +326,50 @@ void WorldSolver::PrepareContact(World* world, const StepContext& context, std::
     const Contact* contact = s.contacts[k];
     const ContactEnds ends = s.contactEnds[k];
     PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
-                             SideOf(contact->m_bodyA, ends.indexA >= 0), ends.indexA,
-                             SideOf(contact->m_bodyB, ends.indexB >= 0), ends.indexB, out);
+                             SideOf(context, contact->m_bodyA, ends.indexA), ends.indexA,
+                             SideOf(context, contact->m_bodyB, ends.indexB), ends.indexB, out);
 }
 
-void WorldSolver::PrefetchContact(const World* world, std::size_t k, int32_t ahead, int32_t end) {
+void WorldSolver::PrefetchContact(const World* world, const StepContext& context, std::size_t k) {
     const WorldScratch& s = *world->m_scratch;
-    const int32_t n = static_cast<int32_t>(k);
-    if (n + 2 * ahead < end) PrefetchBytes(s.contacts[k + 2 * static_cast<std::size_t>(ahead)], sizeof(Contact));
-    if (n + ahead < end) {
-        const Contact* next = s.contacts[k + static_cast<std::size_t>(ahead)];
-        PrefetchBytes(next->m_bodyA, 2 * cacheLineBytes);
-        PrefetchBytes(next->m_bodyB, 2 * cacheLineBytes);
-    }
+    PrefetchBytes(s.contacts[k], sizeof(Contact));
+    const ContactEnds ends = s.contactEnds[k];
+    if (ends.indexA >= 0) PrefetchBytes(&context.sims[ends.indexA], sizeof(BodySim));
+    if (ends.indexB >= 0) PrefetchBytes(&context.sims[ends.indexB], sizeof(BodySim));
 }
 
 namespace {
 
-/// Contacts [begin, end): each one's constraint, prepared into its lane or its overflow place.
+/// Items [begin, end) of the PrepareContacts stage: first the wide constraints, each lane's contact prepared and
+/// the W of them packed at once (so that the wide array is written in order, whole); then the overflow's.
 template <typename W>
 void PrepareContactsInto(World* world, WorldScratch& s, std::vector<WideContact<W>>& wide, const StepContext& context,
                          int32_t begin, int32_t end) {
     constexpr int32_t width = W::width;
-    for (int32_t n = begin; n < end; ++n) {
-        const std::size_t k = static_cast<std::size_t>(n);
-        WorldSolver::PrefetchContact(world, k, 4, end);
-        const int32_t place = s.lanes[k];
-        if (place < 0) {
-            WorldSolver::PrepareContact(world, context, k,
-                                        &s.overflowConstraints[static_cast<std::size_t>(-1 - place)]);
-            continue;
+    const int32_t wideCount = s.wideCount;
+    const int32_t* laneContacts = s.laneContacts.data();
+    // The contacts (and bodies) of the wide constraint `ahead` places on.
+    const auto prefetch = [world, &context, laneContacts](int32_t wi) {
+        for (int32_t lane = 0; lane < width; ++lane) {
+            const int32_t k = laneContacts[wi * width + lane];
+            if (k >= 0) WorldSolver::PrefetchContact(world, context, static_cast<std::size_t>(k));
         }
-        ContactConstraint local;
-        WorldSolver::PrepareContact(world, context, k, &local);
-        WideContactSolver<W>::WriteLane(local, place % width, wide.data() + place / width);
+    };
+    constexpr int32_t ahead = 2;
+    const int32_t wideEnd = Min(end, wideCount);
+    for (int32_t item = begin; item < wideEnd; ++item) {
+        if (item + ahead < wideEnd) prefetch(item + ahead);
+        ContactConstraint lanes[W::width];
+        for (int32_t lane = 0; lane < width; ++lane) {
+            const int32_t k = laneContacts[item * width + lane];
+            if (k >= 0) WorldSolver::PrepareContact(world, context, static_cast<std::size_t>(k), &lanes[lane]);
+        }
+        WideContactSolver<W>::Write(lanes, wide.data() + item);
+    }
+    const std::vector<int32_t>& overflow = s.graph.Overflow();
+    for (int32_t item = Max(begin, wideCount); item < end; ++item) {
+        const std::size_t k = static_cast<std::size_t>(item - wideCount);
+        WorldSolver::PrepareContact(world, context, static_cast<std::size_t>(overflow[k]), &s.overflowConstraints[k]);
     }
 }
 
@@ -419,9 +433,8 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
         s.colouredPortable = portable;
     }
 
-    // Each contact's packed place (wide index * width + lane), or its place in the overflow's array. The lanes are
-    // written by the PrepareContacts stage, in the contacts' own order, so that the reads are sequential and the
-    // scattered accesses are writes; the colours' unused last lanes are emptied here.
+    // Each contact's packed place (wide index * width + lane), or its place in the overflow's array, and each
+    // lane's contact: the PrepareContacts stage goes through the lanes.
     const auto plan = [&s, contactCount, keep](auto* wide) {
         using Wide = typename std::remove_reference_t<decltype(*wide)>::value_type;
         using Solver = WideContactSolver<decltype(Wide::invMassA)>;
@@ -444,13 +457,13 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
             Reserve(wide, static_cast<std::size_t>(begin));
             wide->resize(static_cast<std::size_t>(begin));
             s.wideCount = begin;
-        }
-        for (int32_t c = 0; c < ConstraintGraph::colorCount; ++c) {
-            const int32_t used = static_cast<int32_t>(s.graph.Colour(c).size());
-            if (used % width == 0) continue;
-            Wide* last = wide->data() + s.colours[c].begin + s.colours[c].count - 1;
-            for (int32_t lane = used % width; lane < width; ++lane)
-                Solver::ClearLane(lane, last);
+            // And the other way: each lane's contact, -1 for a colour's unused last lanes.
+            Reserve(&s.laneContacts, static_cast<std::size_t>(begin * width));
+            s.laneContacts.assign(static_cast<std::size_t>(begin * width), -1);
+            for (int32_t k = 0; k < contactCount; ++k) {
+                const int32_t place = s.lanes[static_cast<std::size_t>(k)];
+                if (place >= 0) s.laneContacts[static_cast<std::size_t>(place)] = k;
+            }
         }
     };
     if (portable)
@@ -864,7 +877,8 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
             if (s.colours[c].count > 0) stages.Add(kind, c, s.colours[c].count, 4, workers);
     };
     stages.Clear();
-    stages.Add(SolverStageKind::prepareContacts, 0, contactCount, 32, workers);
+    stages.Add(SolverStageKind::prepareContacts, 0, s.wideCount + static_cast<int32_t>(s.overflowConstraints.size()), 8,
+               workers);
     for (int32_t i = 0; i < subStepCount; ++i) {
         stages.Add(SolverStageKind::integrateVelocities, 0, bodyCount, 64, workers);
         if (jointsOrOverflow) stages.Add(SolverStageKind::warmStartJoints, 0, 1, 1, workers);

@@ -8,10 +8,11 @@ namespace tumble {
 
 namespace {
 
-/// The states of W lanes' bodies, one register per field.
+/// The states of W lanes' bodies, one register per field. flags holds BodyState::flags' bits (moved, never
+/// computed with), so that Scatter can write each body's first 16 bytes whole.
 template <typename W>
 struct WideBody {
-    W vx, vy, w;
+    W vx, vy, w, flags;
     W dpx, dpy, dqs, dqc;
 };
 
@@ -23,19 +24,20 @@ const BodyState* LaneState(const BodyState* states, int32_t index) {
 /// Gathers any width lane by lane.
 template <typename W>
 WideBody<W> Gather(const BodyState* states, const int32_t* indices) {
-    alignas(32) float f[7][W::width];
+    alignas(32) float f[8][W::width];
     for (int i = 0; i < W::width; ++i) {
         const BodyState* s = LaneState<W>(states, indices[i]);
         f[0][i] = s->v.x;
         f[1][i] = s->v.y;
         f[2][i] = s->w;
-        f[3][i] = s->dp.x;
-        f[4][i] = s->dp.y;
-        f[5][i] = s->dq.s;
-        f[6][i] = s->dq.c;
+        std::memcpy(&f[3][i], &s->flags, sizeof(float));
+        f[4][i] = s->dp.x;
+        f[5][i] = s->dp.y;
+        f[6][i] = s->dq.s;
+        f[7][i] = s->dq.c;
     }
     return WideBody<W>{W::Load(f[0]), W::Load(f[1]), W::Load(f[2]), W::Load(f[3]),
-                       W::Load(f[4]), W::Load(f[5]), W::Load(f[6])};
+                       W::Load(f[4]), W::Load(f[5]), W::Load(f[6]), W::Load(f[7])};
 }
 
 /// Writes the velocities back to the lanes' dynamic bodies (static and kinematic bodies are not changed by
@@ -59,7 +61,15 @@ void Scatter(BodyState* states, const int32_t* indices, const WideBody<W>& b) {
 
 #if TUMBLE_HAVE_SSE2
 // SSE2: each BodyState is two quads (vx vy w flags | dpx dpy dqs dqc); a 4x4 transpose turns four bodies' quads
-// into one register per field.
+// into one register per field, and back.
+
+/// The lanes whose body is dynamic (bit i for lane i), from the gathered flags: only those are written back. An
+/// empty lane's identity state and a kinematic body are not dynamic; a static body has no lane state at all.
+inline int DynamicLanes(__m128 flags) {
+    const __m128i dynamic = _mm_set1_epi32(static_cast<int>(e_stateDynamic));
+    return _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(flags), dynamic), dynamic)));
+}
+
 template <>
 inline WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* states, const int32_t* indices) {
     const BodyState* s0 = LaneState<simd::FloatW4Sse>(states, indices[0]);
@@ -72,26 +82,19 @@ inline WideBody<simd::FloatW4Sse> Gather<simd::FloatW4Sse>(const BodyState* stat
     __m128 b2 = _mm_loadu_ps(&s2->dp.x), b3 = _mm_loadu_ps(&s3->dp.x);
     _MM_TRANSPOSE4_PS(a0, a1, a2, a3);
     _MM_TRANSPOSE4_PS(b0, b1, b2, b3);
-    return WideBody<simd::FloatW4Sse>{{a0}, {a1}, {a2}, {b0}, {b1}, {b2}, {b3}};
+    return WideBody<simd::FloatW4Sse>{{a0}, {a1}, {a2}, {a3}, {b0}, {b1}, {b2}, {b3}};
 }
 
 template <>
 inline void Scatter<simd::FloatW4Sse>(BodyState* states, const int32_t* indices, const WideBody<simd::FloatW4Sse>& b) {
-    // The fourth row is overwritten with each body's own flags below, so it may start as anything.
-    __m128 r0 = b.vx.v, r1 = b.vy.v, r2 = b.w.v, r3 = _mm_setzero_ps();
+    const int dynamic = DynamicLanes(b.flags.v);
+    __m128 r0 = b.vx.v, r1 = b.vy.v, r2 = b.w.v, r3 = b.flags.v;
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-    const __m128 rows[4] = {r0, r1, r2, r3};
-    for (int i = 0; i < 4; ++i) {
-        const int32_t index = indices[i];
-        if (index < 0) continue;
-        BodyState& s = states[index];
-        if ((s.flags & e_stateDynamic) == 0) continue;
-        alignas(16) float f[4];
-        _mm_store_ps(f, rows[i]);
-        s.v.x = f[0];
-        s.v.y = f[1];
-        s.w = f[2];
-    }
+    // Each dynamic body's (vx vy w flags), its flags as gathered.
+    if ((dynamic & 1) != 0) _mm_storeu_ps(&states[indices[0]].v.x, r0);
+    if ((dynamic & 2) != 0) _mm_storeu_ps(&states[indices[1]].v.x, r1);
+    if ((dynamic & 4) != 0) _mm_storeu_ps(&states[indices[2]].v.x, r2);
+    if ((dynamic & 8) != 0) _mm_storeu_ps(&states[indices[3]].v.x, r3);
 }
 #endif
 
@@ -112,11 +115,27 @@ inline WideBody<simd::FloatW8Avx> Gather<simd::FloatW8Avx>(const BodyState* stat
     const __m256 q2 = _mm256_shuffle_ps(t1, t3, 0x44), q3 = _mm256_shuffle_ps(t1, t3, 0xEE);
     const __m256 q4 = _mm256_shuffle_ps(t4, t6, 0x44), q5 = _mm256_shuffle_ps(t4, t6, 0xEE);
     const __m256 q6 = _mm256_shuffle_ps(t5, t7, 0x44), q7 = _mm256_shuffle_ps(t5, t7, 0xEE);
-    // Fields 0-3 (vx vy w flags) are the low halves, 4-7 (dpx dpy dqs dqc) the high ones; flags are not needed.
+    // Fields 0-3 (vx vy w flags) are the low halves, 4-7 (dpx dpy dqs dqc) the high ones.
     return WideBody<simd::FloatW8Avx>{{_mm256_permute2f128_ps(q0, q4, 0x20)}, {_mm256_permute2f128_ps(q1, q5, 0x20)},
-                                      {_mm256_permute2f128_ps(q2, q6, 0x20)}, {_mm256_permute2f128_ps(q0, q4, 0x31)},
-                                      {_mm256_permute2f128_ps(q1, q5, 0x31)}, {_mm256_permute2f128_ps(q2, q6, 0x31)},
-                                      {_mm256_permute2f128_ps(q3, q7, 0x31)}};
+                                      {_mm256_permute2f128_ps(q2, q6, 0x20)}, {_mm256_permute2f128_ps(q3, q7, 0x20)},
+                                      {_mm256_permute2f128_ps(q0, q4, 0x31)}, {_mm256_permute2f128_ps(q1, q5, 0x31)},
+                                      {_mm256_permute2f128_ps(q2, q6, 0x31)}, {_mm256_permute2f128_ps(q3, q7, 0x31)}};
+}
+
+template <>
+inline void Scatter<simd::FloatW8Avx>(BodyState* states, const int32_t* indices, const WideBody<simd::FloatW8Avx>& b) {
+    const __m256i dynamicBit = _mm256_set1_epi32(static_cast<int>(e_stateDynamic));
+    const int dynamic = _mm256_movemask_ps(_mm256_castsi256_ps(
+        _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_castps_si256(b.flags.v), dynamicBit), dynamicBit)));
+    // Lanes i and i + 4 of each row pair up into one (vx vy w flags) quad per half.
+    const __m256 t0 = _mm256_unpacklo_ps(b.vx.v, b.vy.v), t1 = _mm256_unpackhi_ps(b.vx.v, b.vy.v);
+    const __m256 t2 = _mm256_unpacklo_ps(b.w.v, b.flags.v), t3 = _mm256_unpackhi_ps(b.w.v, b.flags.v);
+    const __m256 q[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xEE),
+                         _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xEE)};
+    for (int i = 0; i < 4; ++i) {
+        if ((dynamic >> i & 1) != 0) _mm_storeu_ps(&states[indices[i]].v.x, _mm256_castps256_ps128(q[i]));
+        if ((dynamic >> (i + 4) & 1) != 0) _mm_storeu_ps(&states[indices[i + 4]].v.x, _mm256_extractf128_ps(q[i], 1));
+    }
 }
 #endif
 
@@ -156,46 +175,47 @@ inline float GetLane(const W& w, int lane) {
 } // namespace
 
 template <typename W>
-void WideContactSolver<W>::ClearLane(int lane, WideContact<W>* out) {
-    ContactConstraint empty;            // no bodies (-1), every value zero
-    empty.restitutionThreshold = -0.0f; // stored negated: +0 in the lane
-    empty.softness.massScale = 0.0f;
-    WriteLane(empty, lane, out);
-}
-
-template <typename W>
-void WideContactSolver<W>::WriteLane(const ContactConstraint& cc, int lane, WideContact<W>* out) {
+void WideContactSolver<W>::Write(const ContactConstraint* cc, WideContact<W>* out) {
+    constexpr int width = W::width;
     WideContact<W>& wc = *out;
-    wc.indexA[lane] = cc.indexA;
-    wc.indexB[lane] = cc.indexB;
-    SetLane(&wc.invMassA, lane, cc.invMassA);
-    SetLane(&wc.invIA, lane, cc.invIA);
-    SetLane(&wc.invMassB, lane, cc.invMassB);
-    SetLane(&wc.invIB, lane, cc.invIB);
-    SetLane(&wc.normalX, lane, cc.normal.x);
-    SetLane(&wc.normalY, lane, cc.normal.y);
-    SetLane(&wc.friction, lane, cc.friction);
-    SetLane(&wc.tangentSpeed, lane, cc.tangentSpeed);
-    SetLane(&wc.restitution, lane, cc.restitution);
-    SetLane(&wc.restitutionThreshold, lane, -cc.restitutionThreshold);
-    SetLane(&wc.biasRate, lane, cc.softness.biasRate);
-    SetLane(&wc.massScale, lane, cc.softness.massScale);
-    SetLane(&wc.impulseScale, lane, cc.softness.impulseScale);
+    // One field of every lane, gathered and stored as one register.
+    const auto pack = [cc](W* field, auto valueOf) {
+        alignas(32) float lanes[W::width];
+        for (int lane = 0; lane < width; ++lane)
+            lanes[lane] = valueOf(cc[lane]);
+        *field = W::Load(lanes);
+    };
+    for (int lane = 0; lane < width; ++lane) {
+        wc.indexA[lane] = cc[lane].indexA;
+        wc.indexB[lane] = cc[lane].indexB;
+    }
+    pack(&wc.invMassA, [](const ContactConstraint& c) { return c.invMassA; });
+    pack(&wc.invIA, [](const ContactConstraint& c) { return c.invIA; });
+    pack(&wc.invMassB, [](const ContactConstraint& c) { return c.invMassB; });
+    pack(&wc.invIB, [](const ContactConstraint& c) { return c.invIB; });
+    pack(&wc.normalX, [](const ContactConstraint& c) { return c.normal.x; });
+    pack(&wc.normalY, [](const ContactConstraint& c) { return c.normal.y; });
+    pack(&wc.friction, [](const ContactConstraint& c) { return c.friction; });
+    pack(&wc.tangentSpeed, [](const ContactConstraint& c) { return c.tangentSpeed; });
+    pack(&wc.restitution, [](const ContactConstraint& c) { return c.restitution; });
+    pack(&wc.restitutionThreshold, [](const ContactConstraint& c) { return -c.restitutionThreshold; });
+    pack(&wc.biasRate, [](const ContactConstraint& c) { return c.softness.biasRate; });
+    pack(&wc.massScale, [](const ContactConstraint& c) { return c.softness.massScale; });
+    pack(&wc.impulseScale, [](const ContactConstraint& c) { return c.softness.impulseScale; });
     for (int j = 0; j < 2; ++j) {
-        const ContactConstraintPoint& cp = cc.points[j];
         WidePoint<W>& wp = wc.points[j];
-        SetLane(&wp.anchorAx, lane, cp.anchorA.x);
-        SetLane(&wp.anchorAy, lane, cp.anchorA.y);
-        SetLane(&wp.anchorBx, lane, cp.anchorB.x);
-        SetLane(&wp.anchorBy, lane, cp.anchorB.y);
-        SetLane(&wp.baseSeparation, lane, cp.baseSeparation);
-        SetLane(&wp.relativeVelocity, lane, cp.relativeVelocity);
-        SetLane(&wp.normalImpulse, lane, cp.normalImpulse);
-        SetLane(&wp.tangentImpulse, lane, cp.tangentImpulse);
-        SetLane(&wp.totalNormalImpulse, lane, cp.totalNormalImpulse);
-        SetLane(&wp.totalTangentImpulse, lane, cp.totalTangentImpulse);
-        SetLane(&wp.normalMass, lane, cp.normalMass);
-        SetLane(&wp.tangentMass, lane, cp.tangentMass);
+        pack(&wp.anchorAx, [j](const ContactConstraint& c) { return c.points[j].anchorA.x; });
+        pack(&wp.anchorAy, [j](const ContactConstraint& c) { return c.points[j].anchorA.y; });
+        pack(&wp.anchorBx, [j](const ContactConstraint& c) { return c.points[j].anchorB.x; });
+        pack(&wp.anchorBy, [j](const ContactConstraint& c) { return c.points[j].anchorB.y; });
+        pack(&wp.baseSeparation, [j](const ContactConstraint& c) { return c.points[j].baseSeparation; });
+        pack(&wp.relativeVelocity, [j](const ContactConstraint& c) { return c.points[j].relativeVelocity; });
+        pack(&wp.normalImpulse, [j](const ContactConstraint& c) { return c.points[j].normalImpulse; });
+        pack(&wp.tangentImpulse, [j](const ContactConstraint& c) { return c.points[j].tangentImpulse; });
+        pack(&wp.totalNormalImpulse, [j](const ContactConstraint& c) { return c.points[j].totalNormalImpulse; });
+        pack(&wp.totalTangentImpulse, [j](const ContactConstraint& c) { return c.points[j].totalTangentImpulse; });
+        pack(&wp.normalMass, [j](const ContactConstraint& c) { return c.points[j].normalMass; });
+        pack(&wp.tangentMass, [j](const ContactConstraint& c) { return c.points[j].tangentMass; });
     }
 }
 
@@ -316,8 +336,7 @@ void WideContactSolver<W>::Restitution(StepContext* context, WideContact<W>* con
     const W one = W::Splat(1.0f);
     for (int32_t wi = 0; wi < wideCount; ++wi) {
         WideContact<W>& c = contacts[wi];
-        // Most contacts do not bounce: skip a wide contact none of whose lanes does. (Found from the lanes here, not
-        // kept as a flag by WriteLane: the lanes of one wide contact are written by different workers.)
+        // Most contacts do not bounce: skip a wide contact none of whose lanes does.
         alignas(32) float restitution[W::width];
         c.restitution.Store(restitution);
         bool any = false;

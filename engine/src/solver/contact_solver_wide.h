@@ -38,14 +38,13 @@ struct WideContact {
     WidePoint<W> points[2];
 };
 
-/// The solver stages on packed lanes. WriteLane puts a prepared constraint in, ReadLane gives its impulses back.
+/// The solver stages on packed lanes. Write packs W prepared constraints, ReadLane gives one's impulses back.
 template <typename W>
 struct WideContactSolver {
     static int32_t WideCount(int32_t count) { return (count + W::width - 1) / W::width; }
-    /// Empties lane `lane` of a packed constraint (no body, no mass, no impulse): a colour's last lanes.
-    static void ClearLane(int lane, WideContact<W>* out);
-    /// Copies one prepared constraint into lane `lane` of a packed one.
-    static void WriteLane(const ContactConstraint& constraint, int lane, WideContact<W>* out);
+    /// Packs W prepared constraints, one per lane, into `out`, a register at a time (`out` is written whole, in
+    /// order). An empty lane is a default ContactConstraint: no body, no mass, no impulse.
+    static void Write(const ContactConstraint* constraints, WideContact<W>* out);
     /// The impulses of lane `lane` of a packed constraint.
     static ContactImpulses ReadLane(const WideContact<W>& in, int lane);
     static void WarmStart(StepContext* context, WideContact<W>* contacts, int32_t wideCount);
