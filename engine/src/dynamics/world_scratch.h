@@ -50,6 +50,7 @@ struct WorldScratch {
     std::vector<Joint*> anchoredJoints;      // those held by a static body, while the list is made
     // Islands, for sleep: a union-find forest over solver indices (an island sleeps as a whole).
     std::vector<int32_t> islandParent;
+    std::vector<int32_t> islandSize;    // per root: its island's body count
     std::vector<float> islandSleepTime; // per root: the least sleep time of the island's bodies
     std::vector<Body*> stack;           // the search that wakes sleeping islands touched by the awake set
     std::vector<Body*> wokenInStep;     // bodies a listener woke during the narrow phase (Body::SetAwake)

@@ -94,16 +94,17 @@ int32_t FindIsland(std::vector<int32_t>& parent, int32_t i) {
     return i;
 }
 
-/// Joins the islands of solver indices a and b; the smaller root wins, so the forest does not depend on the
-/// order of the calls' arguments.
-void JoinIslands(std::vector<int32_t>& parent, int32_t a, int32_t b) {
+/// Joins the islands of solver indices a and b: the smaller island goes under the larger one's root, which keeps
+/// the trees shallow (a pyramid is one island of thousands); between equal sizes the smaller root wins, so the
+/// forest does not depend on the order of the calls' arguments.
+void JoinIslands(std::vector<int32_t>& parent, std::vector<int32_t>& size, int32_t a, int32_t b) {
     a = FindIsland(parent, a);
     b = FindIsland(parent, b);
     if (a == b) return;
-    if (a < b)
-        parent[static_cast<std::size_t>(b)] = a;
-    else
-        parent[static_cast<std::size_t>(a)] = b;
+    const int32_t sizeA = size[static_cast<std::size_t>(a)], sizeB = size[static_cast<std::size_t>(b)];
+    if (sizeA < sizeB || (sizeA == sizeB && b < a)) std::swap(a, b);
+    parent[static_cast<std::size_t>(b)] = a;
+    size[static_cast<std::size_t>(a)] = sizeA + sizeB;
 }
 
 } // namespace
@@ -126,6 +127,7 @@ void WorldSolver::BuildIslands(World* world) {
     Reserve(&s.joints, maxJoints);
     Reserve(&s.anchoredJoints, maxJoints);
     Reserve(&s.islandParent, maxBodies);
+    Reserve(&s.islandSize, maxBodies);
     Reserve(&s.islandSleepTime, maxBodies);
     Reserve(&s.stack, maxBodies);
     Reserve(&s.fastBodies, maxBodies);
@@ -136,6 +138,7 @@ void WorldSolver::BuildIslands(World* world) {
     s.contactFixups.clear();
     s.joints.clear();
     s.islandParent.clear();
+    s.islandSize.clear();
     s.stack.clear();
 
     // A body gets its solver index, and its own island, when it joins the awake set; joining wakes it (without
@@ -146,6 +149,7 @@ void WorldSolver::BuildIslands(World* world) {
         body->m_islandIndex = index;
         s.bodies.push_back(body);
         s.islandParent.push_back(index);
+        s.islandSize.push_back(1);
     };
     const auto inAwakeSet = [](const Body* body) { return body->m_islandIndex >= 0; };
     // A sleeping body that a touching contact or a joint ties to the awake set wakes, with its island.
@@ -153,6 +157,11 @@ void WorldSolver::BuildIslands(World* world) {
         if (inAwakeSet(body) || body->GetType() == staticBody || !body->IsEnabled()) return;
         join(body);
         s.stack.push_back(body);
+    };
+    // Islands are only for sleep: a world that does not sleep joins none.
+    const bool islands = world->m_allowSleep;
+    const auto link = [&s, islands](const Body* a, const Body* b) {
+        if (islands) JoinIslands(s.islandParent, s.islandSize, a->m_islandIndex, b->m_islandIndex);
     };
     // A contact's solver indices are those of its bodies now; a fixup brings them up to date at the end.
     const auto addContact = [&s](Contact* contact) {
@@ -198,8 +207,7 @@ void WorldSolver::BuildIslands(World* world) {
         const bool settledA = awakeA || bodyA->GetType() == staticBody;
         const bool settledB = awakeB || bodyB->GetType() == staticBody;
         if (settledA && settledB) {
-            if (awakeA && awakeB && contact->IsTouching())
-                JoinIslands(s.islandParent, bodyA->m_islandIndex, bodyB->m_islandIndex);
+            if (awakeA && awakeB && contact->IsTouching()) link(bodyA, bodyB);
             continue;
         }
         s.contactFixups.push_back({static_cast<int32_t>(s.contacts.size()) - 1});
@@ -265,12 +273,10 @@ void WorldSolver::BuildIslands(World* world) {
         const Body* bodyA = contact->m_bodyA;
         const Body* bodyB = contact->m_bodyB;
         s.contactEnds[k] = {bodyA->m_islandIndex, bodyB->m_islandIndex};
-        if (contact->IsTouching() && inAwakeSet(bodyA) && inAwakeSet(bodyB))
-            JoinIslands(s.islandParent, bodyA->m_islandIndex, bodyB->m_islandIndex);
+        if (contact->IsTouching() && inAwakeSet(bodyA) && inAwakeSet(bodyB)) link(bodyA, bodyB);
     }
     for (const Joint* joint : s.joints) {
-        if (inAwakeSet(joint->m_bodyA) && inAwakeSet(joint->m_bodyB))
-            JoinIslands(s.islandParent, joint->m_bodyA->m_islandIndex, joint->m_bodyB->m_islandIndex);
+        if (inAwakeSet(joint->m_bodyA) && inAwakeSet(joint->m_bodyB)) link(joint->m_bodyA, joint->m_bodyB);
     }
 }
 
@@ -768,11 +774,14 @@ void WorldSolver::Sleep(World* world, const StepContext& context) {
     constexpr float angTolSqr = angularSleepTolerance * angularSleepTolerance;
     const float dt = context.dt;
     const int32_t count = static_cast<int32_t>(s.bodies.size());
-    s.islandSleepTime.assign(s.bodies.size(), 3.4e38f);
+    const bool islands = world->m_allowSleep; // BuildIslands joined none otherwise
+    s.islandSleepTime.assign(islands ? s.bodies.size() : 0, 3.4e38f);
     // Each body's timer, and each island's least.
+    float noIsland = 0.0f;
     for (int32_t i = 0; i < count; ++i) {
         Body* b = s.bodies[static_cast<std::size_t>(i)];
-        float& islandTime = s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))];
+        float& islandTime =
+            islands ? s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))] : noIsland;
         if ((b->m_flags & Body::e_autoSleepFlag) == 0 || b->m_angularVelocity * b->m_angularVelocity > angTolSqr ||
             Dot(b->m_linearVelocity, b->m_linearVelocity) > linTolSqr) {
             b->m_sleepTime = 0.0f;
@@ -782,7 +791,7 @@ void WorldSolver::Sleep(World* world, const StepContext& context) {
             islandTime = Min(islandTime, b->m_sleepTime);
         }
     }
-    if (!world->m_allowSleep) return;
+    if (!islands) return;
     // An island sleeps as a whole.
     for (int32_t i = 0; i < count; ++i) {
         if (s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))] >= timeToSleep)
