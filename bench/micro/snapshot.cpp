@@ -25,7 +25,20 @@ void Counters(benchmark::State& state, const tumble::World& world, std::size_t b
     state.counters["contacts"] = static_cast<double>(world.GetContactCount());
 }
 
+// Into one vector saved into again and again, as a rollback loop saves: no allocation once it has grown.
 void BM_SaveLargePyramid(benchmark::State& state) {
+    const auto world = SteppedPyramid();
+    std::vector<uint8_t> blob;
+    for (auto _ : state) {
+        world->SaveState(&blob);
+        benchmark::DoNotOptimize(blob.data());
+    }
+    Counters(state, *world, blob.size());
+}
+BENCHMARK(BM_SaveLargePyramid)->Unit(benchmark::kMillisecond);
+
+// Into a new vector each time (SaveState()).
+void BM_SaveLargePyramidNewBlob(benchmark::State& state) {
     const auto world = SteppedPyramid();
     std::vector<uint8_t> blob;
     for (auto _ : state) {
@@ -34,7 +47,7 @@ void BM_SaveLargePyramid(benchmark::State& state) {
     }
     Counters(state, *world, blob.size());
 }
-BENCHMARK(BM_SaveLargePyramid)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SaveLargePyramidNewBlob)->Unit(benchmark::kMillisecond);
 
 void BM_RestoreLargePyramid(benchmark::State& state) {
     const auto world = SteppedPyramid();

@@ -263,9 +263,12 @@ class RestoringListener : public ContactListener {
     const std::vector<uint8_t>* blob = nullptr;
     int refused = 0;
     int saveRefused = 0;
+    std::vector<uint8_t> buffer{1, 2, 3};
+    int bufferRefused = 0;
     void BeginContact(Contact*) override {
         if (!world->RestoreState(*blob)) ++refused;
         if (world->SaveState().empty()) ++saveRefused;
+        if (!world->SaveState(&buffer) && buffer.empty()) ++bufferRefused;
     }
 };
 
@@ -281,6 +284,7 @@ TEST(SnapshotLock, RestoreAndSaveInsideACallbackAreRefused) {
     world.Step(dt, 8, 3);
     EXPECT_GT(listener.refused, 0);
     EXPECT_EQ(listener.refused, listener.saveRefused);
+    EXPECT_EQ(listener.refused, listener.bufferRefused);
     EXPECT_TRUE(errors.Saw("World::RestoreState"));
     EXPECT_TRUE(errors.Saw("called during"));
     world.SetContactListener(nullptr);
@@ -447,6 +451,30 @@ TEST(SnapshotFormat, EnabledStateMayDifferBetweenBlobAndWorld) {
     StepN(target, 30);
     StepN(fresh, 30);
     EXPECT_EQ(target.Hash(), fresh.Hash());
+}
+
+TEST(SnapshotFormat, SavingIntoAVectorGivesTheSameBlobWhateverItHeld) {
+    // A vector that held a longer blob, a shorter one, or nothing: the same bytes as SaveState(), its old bytes
+    // neither kept nor needed (the writer does not zero-fill room it already has).
+    World world(Vec2(0.0f, -10.0f));
+    Scenes()[0].build(world);
+    for (int32_t i = 0; i < 60; ++i)
+        world.Step(dt, 8, 3);
+    const std::vector<uint8_t> expected = world.SaveState();
+    std::vector<uint8_t> longer(expected.size() * 3, 0xAB), shorter(17, 0xCD), empty;
+    for (std::vector<uint8_t>* buffer : {&longer, &shorter, &empty}) {
+        ASSERT_TRUE(world.SaveState(buffer));
+        EXPECT_EQ(*buffer, expected);
+    }
+    std::vector<uint8_t> withDefinitions(5, 0xEF);
+    ASSERT_TRUE(world.SaveState(&withDefinitions, true));
+    EXPECT_EQ(withDefinitions, world.SaveState(true));
+    // The reused vector restores as the fresh one does.
+    EXPECT_TRUE(world.RestoreState(longer));
+
+    testing::ErrorCapture errors;
+    EXPECT_FALSE(world.SaveState(nullptr));
+    EXPECT_TRUE(errors.Saw("blob is null"));
 }
 
 TEST(SnapshotFormat, EmptyWorldRoundTrips) {

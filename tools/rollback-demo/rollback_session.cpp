@@ -75,7 +75,7 @@ class Peer {
     // The state before a tick is kept in the ring, so that the tick can be simulated again.
     void SimulateOne(std::vector<double>* saveMs) {
         const auto start = std::chrono::steady_clock::now();
-        m_snapshots[Slot(m_tick)] = m_arena.world->SaveState();
+        m_arena.world->SaveState(&m_snapshots[Slot(m_tick)]); // into the ring's own vector: no allocation once warm
         saveMs->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         TickInputs& t = Inputs(m_tick);
         const int remote = 1 - m_player;

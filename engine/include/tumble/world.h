@@ -183,6 +183,9 @@ class World {
     /// bodies' shapes and the joints' types and links, so that CreateFromState can make a new world from the blob
     /// (RestoreState skips them). Refused (empty blob, with an error) while the world is locked.
     std::vector<uint8_t> SaveState(bool withDefinitions = false) const;
+    /// SaveState into *blob, reusing its memory: a loop that saves every frame into the same vectors (rollback)
+    /// allocates nothing once they have grown. False (blob emptied, with an error) when refused or blob is null.
+    bool SaveState(std::vector<uint8_t>* blob, bool withDefinitions = false) const;
     /// Restores a blob of SaveState into this world, which must have the same shape as the world that saved it:
     /// the same bodies, fixtures (shape types and child counts) and joints (types and bodies), created in the same
     /// order. Stepping on then gives the same bits as the saved world stepping on. Everything is checked before

@@ -124,12 +124,13 @@ struct RecordWriter {
 inline constexpr std::size_t maxVarBytes = 5;
 inline constexpr std::size_t maxPackedBytes = 5; // 4 bytes and, for the first of a group, its control byte
 
-/// Appends to a byte vector, growing it in large steps and trimming it at the end (Finish).
+/// Writes a byte vector from its start, growing it in large steps and trimming it at the end (Finish). A vector
+/// that already has the room is not zero-filled first: every byte up to the end is written, in order.
 class Writer {
   public:
     explicit Writer(std::vector<uint8_t>* out, std::size_t expected) : m_out(out) {
-        m_out->clear();
-        m_out->resize(expected < 64 ? 64 : expected);
+        const std::size_t room = expected < 64 ? 64 : expected;
+        if (m_out->size() < room) m_out->resize(room);
     }
 
     void U8(uint32_t v) {

@@ -2088,13 +2088,23 @@ std::unique_ptr<World> WorldSnapshot::Create(const uint8_t* data, std::size_t si
 
 std::vector<uint8_t> World::SaveState(bool withDefinitions) const {
     std::vector<uint8_t> blob;
+    SaveState(&blob, withDefinitions);
+    return blob;
+}
+
+bool World::SaveState(std::vector<uint8_t>* blob, bool withDefinitions) const {
+    if (blob == nullptr) {
+        TUMBLE_ERROR("World::SaveState", "blob is null; nothing saved");
+        return false;
+    }
     if (m_locked) {
         TUMBLE_ERROR("World::SaveState", "called during %s; refused (record it and do it afterwards)",
                      m_lockedBy != nullptr ? m_lockedBy : "a callback of World::Step");
-        return blob;
+        blob->clear();
+        return false;
     }
-    WorldSnapshot::Save(*this, withDefinitions, &blob);
-    return blob;
+    WorldSnapshot::Save(*this, withDefinitions, blob);
+    return true;
 }
 
 bool World::RestoreState(const uint8_t* data, std::size_t size) {
