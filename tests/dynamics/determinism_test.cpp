@@ -60,6 +60,19 @@ TEST(Determinism, SimdLanesGiveTheBitsOfThePortableLanes) {
     EXPECT_EQ(RunScene(600, true), RunScene(600, false));
 }
 
+TEST(Determinism, SwitchingLanesMidRunKeepsTheBits) {
+    // The solver keeps a step's colours and lane plan for the next step when its contacts' solver indices are the
+    // same; switching between the SIMD and the portable lanes every few steps must plan the other lanes afresh,
+    // and ends on the bits of a run that never switched.
+    World world(Vec2(0.0f, -10.0f));
+    BuildScene(&world);
+    for (int32_t i = 0; i < 600; ++i) {
+        if (i % 7 == 3) world.SetPortableLanes(!world.GetPortableLanes());
+        scenes::StepWorld(&world, 1);
+    }
+    EXPECT_EQ(world.Hash(), RunScene(600));
+}
+
 TEST(Determinism, HashSeesAnyChange) {
     World a(Vec2(0.0f, -10.0f));
     World b(Vec2(0.0f, -10.0f));
