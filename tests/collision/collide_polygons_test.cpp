@@ -16,6 +16,7 @@ using tumble::PolygonShape;
 using tumble::Transform;
 using tumble::Vec2;
 using tumble::WorldManifold;
+using tumble::testing::SameManifold;
 using tumble::testing::XF;
 
 PolygonShape Box(float hx, float hy) {
@@ -191,17 +192,6 @@ TEST(CollidePolygons, RandomPolygonsAgreeWithGJKOnWhetherTheyTouch) {
         }
     }
     EXPECT_GT(touching, 50);
-}
-
-bool SameManifold(const Manifold& a, const Manifold& b) {
-    if (a.pointCount != b.pointCount || a.type != b.type) return false;
-    if (a.pointCount == 0) return true;
-    if (!(a.localNormal == b.localNormal) || !(a.localPoint == b.localPoint)) return false;
-    for (int i = 0; i < a.pointCount; ++i) {
-        if (!(a.points[i].localPoint == b.points[i].localPoint) || a.points[i].id.key != b.points[i].id.key)
-            return false;
-    }
-    return true;
 }
 
 TEST(CollidePolygons, KeptFeaturesReclipToTheSameBitsAsTheSearchWhenItWouldChooseThem) {

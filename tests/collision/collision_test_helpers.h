@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 
+#include "tumble/collision.h"
 #include "tumble/math.h"
 #include "tumble/polygon_shape.h"
 
@@ -13,6 +14,18 @@ namespace tumble::testing {
 
 inline Transform XF(float x, float y, float angle = 0.0f) {
     return Transform(Vec2(x, y), Rot(angle));
+}
+
+/// Two manifolds with the same type, points, local geometry and ids, bit for bit (impulses not compared).
+inline bool SameManifold(const Manifold& a, const Manifold& b) {
+    if (a.pointCount != b.pointCount || a.type != b.type) return false;
+    if (a.pointCount == 0) return true;
+    if (!(a.localNormal == b.localNormal) || !(a.localPoint == b.localPoint)) return false;
+    for (int i = 0; i < a.pointCount; ++i) {
+        if (!(a.points[i].localPoint == b.points[i].localPoint) || a.points[i].id.key != b.points[i].id.key)
+            return false;
+    }
+    return true;
 }
 
 /// A random convex polygon: 3-8 points on a jittered ellipse around center (so the hull keeps most of

@@ -3,7 +3,6 @@
 // whichever polygon holds the reference face, for searched and for kept features.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <random>
 
 #include "collision/polygon_collision.h"
@@ -18,6 +17,7 @@ using tumble::PolygonShape;
 using tumble::Transform;
 using tumble::Vec2;
 using tumble::WorldManifold;
+using tumble::testing::SameManifold;
 using tumble::testing::XF;
 
 void ExpectWorldFormOf(const Manifold& m, const WorldManifold& direct, const PolygonShape& a, const Transform& xfA,
@@ -34,15 +34,6 @@ void ExpectWorldFormOf(const Manifold& m, const WorldManifold& direct, const Pol
     }
 }
 
-bool SameBytes(const Manifold& x, const Manifold& y) {
-    if (x.pointCount != y.pointCount || x.type != y.type) return false;
-    if (!(x.localNormal == y.localNormal) || !(x.localPoint == y.localPoint)) return false;
-    for (int32_t i = 0; i < x.pointCount; ++i)
-        if (!(x.points[i].localPoint == y.points[i].localPoint) || x.points[i].id.key != y.points[i].id.key)
-            return false;
-    return true;
-}
-
 TEST(PolygonWorldManifold, EqualsInitializeOfTheSameManifoldWhicheverPolygonHoldsTheFace) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -57,7 +48,7 @@ TEST(PolygonWorldManifold, EqualsInitializeOfTheSameManifoldWhicheverPolygonHold
         WorldManifold world;
         tumble::CollidePolygons(&plain, &a, xfA, &b, xfB, 0.05f);
         tumble::CollidePolygons(&withWorld, &world, &a, xfA, &b, xfB, 0.05f);
-        ASSERT_TRUE(SameBytes(plain, withWorld)) << trial;
+        ASSERT_TRUE(SameManifold(plain, withWorld)) << trial;
         if (withWorld.pointCount == 0) continue;
         (withWorld.type == Manifold::e_faceA ? faceA : faceB) += 1;
         ExpectWorldFormOf(withWorld, world, a, xfA, b, xfB, trial);

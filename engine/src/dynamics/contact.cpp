@@ -192,22 +192,22 @@ void Contact::UpdateManifold(float speculativeTime, uint32_t stepIndex, Collisio
                             Abs(bodyB->m_angularVelocity) * bodyB->m_maxExtent;
         const float margin = speculativeDistance + speculativeTime * speed;
         const Manifold oldSolver = m_solverManifold;
-        // A resting polygon pair keeps its reference face and incident edge (read back from the ids) and only
-        // re-clips them, skipping the separating-axis search, while it moves less than a slop in the steps between
-        // two searches: then no other face can have become the reference. Every pair still searches once in
-        // featureSearchSteps steps, in a step its pair key and the step index choose, so that the work is spread
-        // evenly and a snapshot (which saves the index) restores the same choice.
-        constexpr uint32_t featureSearchSteps = 8;
-        const uint32_t pairHash =
-            static_cast<uint32_t>(m_pairKey) * 0x9e3779b1u ^ static_cast<uint32_t>(m_pairKey >> 32);
-        const bool keepFeatures = wasTouching && oldSolver.pointCount > 0 &&
-                                  ((stepIndex + pairHash) & (featureSearchSteps - 1)) != 0 &&
-                                  speculativeTime * speed * static_cast<float>(featureSearchSteps) < linearSlop;
         // Polygon pairs give the world manifold with the clip (see polygon_collision.h); the others have it
         // computed from their manifold below.
         WorldManifold& wm = m_worldManifold; // kept for the solver: the transforms do not change before it
         const bool polygons = m_evaluate == EvaluatePolygons;
         if (polygons) {
+            // A resting polygon pair keeps its reference face and incident edge (read back from the ids) and only
+            // re-clips them, skipping the separating-axis search, while it moves less than a slop in the steps
+            // between two searches: then no other face can have become the reference. Every pair still searches
+            // once in featureSearchSteps steps, in a step its pair key and the step index choose, so that the work
+            // is spread evenly and a snapshot (which saves the index) restores the same choice.
+            constexpr uint32_t featureSearchSteps = 8;
+            const uint32_t pairHash =
+                static_cast<uint32_t>(m_pairKey) * 0x9e3779b1u ^ static_cast<uint32_t>(m_pairKey >> 32);
+            const bool keepFeatures = wasTouching && oldSolver.pointCount > 0 &&
+                                      ((stepIndex + pairHash) & (featureSearchSteps - 1)) != 0 &&
+                                      speculativeTime * speed * static_cast<float>(featureSearchSteps) < linearSlop;
             const auto* polygonA = static_cast<const PolygonShape*>(m_shapeA);
             const auto* polygonB = static_cast<const PolygonShape*>(m_shapeB);
             if (!keepFeatures ||

@@ -431,9 +431,11 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
     s.colourKeys.swap(s.previousColourKeys);
     if (!keep) {
         s.graph.Reset(context->bodyCount);
+        // The keys (swapped into previousColourKeys) hold the dynamic bits.
         for (int32_t i = contactCount - 1; i >= 0; --i) {
             const ContactEnds ends = s.contactEnds[static_cast<std::size_t>(i)];
-            s.graph.Add(i, ends.indexA, dynamicBit(ends.indexA) != 0, ends.indexB, dynamicBit(ends.indexB) != 0);
+            const uint64_t key = s.previousColourKeys[static_cast<std::size_t>(i)];
+            s.graph.Add(i, ends.indexA, (key >> 32 & 1u) != 0, ends.indexB, (key & 1u) != 0);
         }
         s.colouredBodyCount = context->bodyCount;
         s.colouredPortable = portable;
