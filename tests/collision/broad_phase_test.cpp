@@ -17,6 +17,7 @@ namespace {
 
 using tumble::AABB;
 using tumble::BroadPhase;
+using tumble::ProxyTree;
 using tumble::Vec2;
 
 using IdPair = std::pair<int32_t, int32_t>;
@@ -96,7 +97,7 @@ struct World {
     std::set<int32_t> Moved() const {
         std::set<int32_t> moved;
         for (const auto& kv : tight)
-            if (bp.GetTree().WasMoved(kv.first)) moved.insert(kv.first);
+            if (bp.WasMoved(kv.first)) moved.insert(kv.first);
         return moved;
     }
     void ExpectPairsMatchBruteForce() {
@@ -153,7 +154,8 @@ TEST(BroadPhase, RandomStepsMatchTheBruteForcePairs) {
         w.ExpectPairsMatchBruteForce();
     }
     tumble::testing::ErrorCapture capture;
-    w.bp.GetTree().Validate();
+    w.bp.GetTree(ProxyTree::moving).Validate();
+    w.bp.GetTree(ProxyTree::fixed).Validate();
     EXPECT_EQ(capture.Count(), 0u);
 }
 
@@ -250,6 +252,95 @@ TEST(BroadPhase, QueryRayCastAndTreeMetricsForwardToTheTree) {
     EXPECT_GT(w.bp.GetTreeQuality(), 1.0f);
     w.bp.ShiftOrigin(Vec2(10, 0));
     EXPECT_FLOAT_EQ(w.bp.GetFatAABB(0).lowerBound.x, -10.1f);
+}
+
+TEST(BroadPhase, StaticProxiesHaveATreeOfTheirOwnAndNeverPairWithOneAnother) {
+    BroadPhase bp;
+    // Two overlapping static boxes and a moving box over both; user data: 0, 1, 2.
+    const int32_t s1 = bp.CreateProxy(Box(0, 0, 2, 1), Tag(0), 1, ProxyTree::fixed);
+    const int32_t s2 = bp.CreateProxy(Box(1, 0, 3, 1), Tag(1), 1, ProxyTree::fixed);
+    const int32_t m = bp.CreateProxy(Box(0.5f, 0.5f, 2.5f, 2), Tag(2));
+    EXPECT_EQ(BroadPhase::TreeKind(s1), ProxyTree::fixed);
+    EXPECT_EQ(BroadPhase::TreeKind(s2), ProxyTree::fixed);
+    EXPECT_EQ(BroadPhase::TreeKind(m), ProxyTree::moving);
+    EXPECT_EQ(bp.GetTree(ProxyTree::fixed).GetProxyCount(), 2);
+    EXPECT_EQ(bp.GetTree(ProxyTree::moving).GetProxyCount(), 1);
+    EXPECT_EQ(bp.GetProxyCount(), 3);
+    EXPECT_TRUE(bp.TestOverlap(s1, s2));
+    EXPECT_TRUE(bp.TestOverlap(s2, m));
+    PairLog log;
+    bp.UpdatePairs(&log);
+    EXPECT_EQ(log.Normalized(), (std::vector<IdPair>{{0, 2}, {1, 2}}));
+    // Touching a static proxy finds its pair with the moving one again, never the other static one.
+    bp.TouchProxy(s2);
+    log.pairs.clear();
+    bp.UpdatePairs(&log);
+    EXPECT_EQ(log.Normalized(), (std::vector<IdPair>{{1, 2}}));
+
+    // A query visits both trees, or one when told; a callback that stops ends it in both.
+    struct Count {
+        int n = 0;
+        int stopAfter = 1000;
+        bool QueryCallback(int32_t) { return ++n < stopAfter; }
+    };
+    Count all, fixed, moving, first;
+    first.stopAfter = 1;
+    bp.Query(&all, Box(0, 0, 3, 2));
+    bp.QueryTree(ProxyTree::fixed, &fixed, Box(0, 0, 3, 2));
+    bp.QueryTree(ProxyTree::moving, &moving, Box(0, 0, 3, 2));
+    bp.Query(&first, Box(0, 0, 3, 2));
+    EXPECT_EQ(all.n, 3);
+    EXPECT_EQ(fixed.n, 2);
+    EXPECT_EQ(moving.n, 1);
+    EXPECT_EQ(first.n, 1);
+
+    // Destroying frees the id in its own tree only.
+    bp.DestroyProxy(s1);
+    EXPECT_FALSE(bp.IsProxy(s1));
+    EXPECT_TRUE(bp.IsProxy(s2));
+    EXPECT_TRUE(bp.IsProxy(m));
+    bp.GetTree(ProxyTree::fixed).Validate();
+    bp.GetTree(ProxyTree::moving).Validate();
+}
+
+TEST(BroadPhase, AClosestHitRayCastClipsAcrossTheTrees) {
+    // A closest-hit cast clips the ray at each hit; the clip made in the moving tree (searched first) holds in the
+    // static tree, and a nearer static hit is still found after a farther moving one.
+    struct Closest {
+        const BroadPhase* bp;
+        std::vector<int32_t> visited;
+        int32_t hit = -1;
+        float RayCastCallback(const tumble::RayCastInput& input, int32_t proxyId) {
+            visited.push_back(proxyId);
+            // The fraction where the ray (along +x from x = 0, 20 m long) meets the fat box's left side.
+            const float fraction = bp->GetFatAABB(proxyId).lowerBound.x / 20.0f;
+            if (fraction >= input.maxFraction) return input.maxFraction;
+            hit = proxyId;
+            return fraction;
+        }
+    };
+    tumble::RayCastInput input;
+    input.p1 = Vec2(0, 0.5f);
+    input.p2 = Vec2(20, 0.5f);
+    input.maxFraction = 1.0f;
+    {
+        BroadPhase bp;
+        const int32_t near = bp.CreateProxy(Box(5, 0, 6, 1), nullptr);
+        bp.CreateProxy(Box(10, 0, 11, 1), nullptr, 1, ProxyTree::fixed);
+        Closest cast{&bp, {}, -1};
+        bp.RayCast(&cast, input);
+        EXPECT_EQ(cast.hit, near);
+        EXPECT_EQ(cast.visited, std::vector<int32_t>{near}) << "the static box beyond the clip is not visited";
+    }
+    {
+        BroadPhase bp;
+        const int32_t far = bp.CreateProxy(Box(10, 0, 11, 1), nullptr);
+        const int32_t near = bp.CreateProxy(Box(5, 0, 6, 1), nullptr, 1, ProxyTree::fixed);
+        Closest cast{&bp, {}, -1};
+        bp.RayCast(&cast, input);
+        EXPECT_EQ(cast.hit, near);
+        EXPECT_EQ(cast.visited, (std::vector<int32_t>{far, near}));
+    }
 }
 
 TEST(BroadPhase, BadInputIsReportedAndRefused) {

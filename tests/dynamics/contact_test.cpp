@@ -91,10 +91,15 @@ TEST(Contact, WorldManifoldOfARestingBox) {
     const float sign = c->GetFixtureA()->GetBody() == ground ? 1.0f : -1.0f;
     EXPECT_NEAR(wm.normal.x, 0.0f, 1e-5f);
     EXPECT_NEAR(wm.normal.y, sign, 1e-5f);
+    // The points lie under the box's corners: at them when the ground's face is the reference, or clipped to the
+    // box's sides pushed out by both skins (2 polygonRadius) when the box's face is.
     float xs[2] = {wm.points[0].x, wm.points[1].x};
     if (xs[0] > xs[1]) Swap(xs[0], xs[1]);
-    EXPECT_NEAR(xs[0], -0.5f, 0.02f);
-    EXPECT_NEAR(xs[1], 0.5f, 0.02f);
+    const float reach = 0.5f + 2.0f * polygonRadius + 1e-4f;
+    EXPECT_LT(xs[0], -0.49f);
+    EXPECT_GT(xs[0], -reach);
+    EXPECT_GT(xs[1], 0.49f);
+    EXPECT_LT(xs[1], reach);
     for (int32_t i = 0; i < 2; ++i) {
         EXPECT_NEAR(wm.points[i].y, 0.0f, 0.02f);
         EXPECT_NEAR(wm.separations[i], -linearSlop, linearSlop);

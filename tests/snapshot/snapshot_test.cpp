@@ -361,10 +361,10 @@ TEST(SnapshotFormat, RestoresIntoAWorldWhoseTreeGrewAndShrank) {
     StepN(target, 30);
     for (auto it = extra.rbegin(); it != extra.rend(); ++it)
         target.DestroyBody(*it);
-    EXPECT_GT(target.GetContactManager().m_broadPhase.GetTree().GetNodeCapacity(),
-              original.GetContactManager().m_broadPhase.GetTree().GetNodeCapacity());
+    EXPECT_GT(target.GetContactManager().m_broadPhase.GetTree(ProxyTree::moving).GetNodeCapacity(),
+              original.GetContactManager().m_broadPhase.GetTree(ProxyTree::moving).GetNodeCapacity());
     ASSERT_TRUE(target.RestoreState(blob));
-    target.GetContactManager().m_broadPhase.GetTree().Validate();
+    target.GetContactManager().m_broadPhase.GetTree(ProxyTree::moving).Validate();
     StepN(target, 100);
     EXPECT_EQ(target.Hash(), original.Hash());
     EXPECT_EQ(BodyBits(target), BodyBits(original));
@@ -398,7 +398,7 @@ TEST(SnapshotFormat, KeptAndRemadeContactsStepOnAsTheSavedWorld) {
         kept += std::find(before.begin(), before.end(), c) != before.end() ? 1 : 0;
     EXPECT_GT(kept, 0);
     EXPECT_LT(kept, static_cast<int>(after.size()));
-    target.GetContactManager().m_broadPhase.GetTree().Validate();
+    target.GetContactManager().m_broadPhase.GetTree(ProxyTree::moving).Validate();
     StepN(target, 60);
     EXPECT_EQ(target.Hash(), original.Hash());
     EXPECT_EQ(BodyBits(target), BodyBits(original));

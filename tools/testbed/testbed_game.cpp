@@ -216,21 +216,25 @@ void TestbedGame::Draw(kit::RenderWorld& render) {
 }
 
 void TestbedGame::DrawTree(SampleDraw& draw) {
-    const DynamicTree& tree = m_sample->GetWorld().GetContactManager().m_broadPhase.GetTree();
-    const int32_t root = tree.GetRoot();
-    if (root == nullNode) return;
-    const int height = std::max(1, static_cast<int>(tree.GetNode(root).height));
-    // Internal nodes only (the leaves are the fat AABBs of toggle 3), from blue at the bottom to red at the root.
-    std::vector<int32_t> stack{root};
-    while (!stack.empty()) {
-        const int32_t id = stack.back();
-        stack.pop_back();
-        const TreeNode& node = tree.GetNode(id);
-        if (node.IsLeaf()) continue;
-        const float t = static_cast<float>(node.height) / static_cast<float>(height);
-        draw.DrawAABB(node.aabb, Color(0.2f + 0.8f * t, 0.4f, 1.0f - 0.8f * t, 0.8f));
-        stack.push_back(node.child1);
-        stack.push_back(node.child2);
+    // Both broad-phase trees: the moving bodies' and the static bodies'.
+    const BroadPhase& broadPhase = m_sample->GetWorld().GetContactManager().m_broadPhase;
+    for (const ProxyTree kind : {ProxyTree::moving, ProxyTree::fixed}) {
+        const DynamicTree& tree = broadPhase.GetTree(kind);
+        const int32_t root = tree.GetRoot();
+        if (root == nullNode) continue;
+        const int height = std::max(1, static_cast<int>(tree.GetNode(root).height));
+        // Internal nodes only (the leaves are the fat AABBs of toggle 3), from blue at the bottom to red at the root.
+        std::vector<int32_t> stack{root};
+        while (!stack.empty()) {
+            const int32_t id = stack.back();
+            stack.pop_back();
+            const TreeNode& node = tree.GetNode(id);
+            if (node.IsLeaf()) continue;
+            const float t = static_cast<float>(node.height) / static_cast<float>(height);
+            draw.DrawAABB(node.aabb, Color(0.2f + 0.8f * t, 0.4f, 1.0f - 0.8f * t, 0.8f));
+            stack.push_back(node.child1);
+            stack.push_back(node.child2);
+        }
     }
 }
 

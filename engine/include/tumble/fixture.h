@@ -138,6 +138,9 @@ class Fixture {
     /// Synchronize's first half, which writes only this fixture's proxies: each proxy's box over the sweep from
     /// xf1 to xf2; true when a proxy has left its fat AABB, so that Synchronize must move it in the tree.
     bool UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf1, const Transform& xf2);
+    /// Synchronize's second half, after UpdateProxyBoxes with the same transforms: moves the proxies to the boxes
+    /// it computed, the body's origin having moved by displacement.
+    void MoveProxies(BroadPhase* broadPhase, const Vec2& displacement);
 
     float m_density = 0.0f;
     Fixture* m_next = nullptr;

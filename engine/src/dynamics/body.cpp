@@ -628,8 +628,15 @@ void Body::SetType(BodyType type) {
         CallbackLock lock(m_world, "ContactListener::EndContact (from Body::SetType)");
         DestroyContacts();
     }
+    // Becoming static or ceasing to be moves the proxies to the other tree: they are made again there (new ids,
+    // buffered as moved); otherwise they keep their ids and change category.
     BroadPhase* broadPhase = &m_world->m_contactManager.m_broadPhase;
     for (Fixture* f = m_fixtureList; f != nullptr; f = f->m_next) {
+        if (f->m_proxyCount > 0 && BroadPhase::TreeKind(f->m_proxies[0].proxyId) != ProxyTreeOf(type)) {
+            f->DestroyProxies(broadPhase);
+            f->CreateProxies(broadPhase, m_xf);
+            continue;
+        }
         for (int32_t i = 0; i < f->m_proxyCount; ++i) {
             broadPhase->SetCategoryBits(f->m_proxies[i].proxyId, ProxyCategory(type));
             broadPhase->TouchProxy(f->m_proxies[i].proxyId);

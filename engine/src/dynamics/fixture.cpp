@@ -74,7 +74,8 @@ void Fixture::CreateProxies(BroadPhase* broadPhase, const Transform& xf) {
         m_shape->ComputeAABB(&proxy->aabb, xf, i);
         proxy->fixture = this;
         proxy->childIndex = i;
-        proxy->proxyId = broadPhase->CreateProxy(proxy->aabb, proxy, ProxyCategory(m_body->GetType()));
+        const BodyType type = m_body->GetType();
+        proxy->proxyId = broadPhase->CreateProxy(proxy->aabb, proxy, ProxyCategory(type), ProxyTreeOf(type));
     }
 }
 
@@ -112,9 +113,14 @@ bool Fixture::UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf
     for (int32_t i = 0; i < m_proxyCount; ++i) {
         FixtureProxy* proxy = m_proxies + i;
         const Vec2 displacement = EndBox(m_shape, proxy, xf1, xf2);
-        leaves = leaves || broadPhase.GetTree().WouldMove(proxy->proxyId, proxy->aabb, displacement);
+        leaves = leaves || broadPhase.WouldMove(proxy->proxyId, proxy->aabb, displacement);
     }
     return leaves;
+}
+
+void Fixture::MoveProxies(BroadPhase* broadPhase, const Vec2& displacement) {
+    for (int32_t i = 0; i < m_proxyCount; ++i)
+        broadPhase->MoveProxy(m_proxies[i].proxyId, m_proxies[i].aabb, displacement);
 }
 
 void Fixture::SetFilterData(const Filter& filter) {

@@ -12,7 +12,7 @@ namespace tumble::snapshot {
 /// "TMBLSNAP": what a Tumble snapshot starts with.
 inline constexpr uint8_t magic[8] = {'T', 'M', 'B', 'L', 'S', 'N', 'A', 'P'};
 /// Bumped whenever the payload's layout changes: a blob of another version is refused, never guessed at.
-inline constexpr uint16_t formatVersion = 3;
+inline constexpr uint16_t formatVersion = 4;
 /// magic, version, header size, flags, payload size, body / joint / contact / proxy counts, checksum.
 inline constexpr uint32_t headerSize = 8 + 2 + 2 + 4 + 4 + 4 + 4 + 4 + 4 + 8;
 /// Header flags: the payload starts with the definitions section (its size, then the bodies' types and shapes and

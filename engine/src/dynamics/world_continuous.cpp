@@ -5,7 +5,9 @@
 // it; the rest of its motion in this step is given up. There is no second solve: that is what makes this cheap
 // enough to leave on, where Box2D 2.4's sub-stepping re-solved a small island per event.
 #include "body_category.h"
+#include "tumble/chain_shape.h"
 #include "tumble/contact.h"
+#include "tumble/edge_shape.h"
 #include "tumble/fixture.h"
 #include "tumble/time_of_impact.h"
 #include "tumble/world.h"
@@ -14,6 +16,24 @@
 namespace tumble {
 
 namespace {
+
+/// The segment of an edge or a chain's child, in world coordinates, and whether it collides on one side only;
+/// false for any other shape.
+bool SegmentOf(const Shape* shape, int32_t child, const Transform& xf, Vec2* p1, Vec2* p2, bool* oneSided) {
+    if (shape->GetType() == Shape::e_edge) {
+        const EdgeShape* edge = static_cast<const EdgeShape*>(shape);
+        *p1 = Mul(xf, edge->m_vertex1), *p2 = Mul(xf, edge->m_vertex2);
+        *oneSided = edge->m_oneSided;
+        return true;
+    }
+    if (shape->GetType() == Shape::e_chain) {
+        const ChainShape* chain = static_cast<const ChainShape*>(shape);
+        *p1 = Mul(xf, chain->m_vertices[child]), *p2 = Mul(xf, chain->m_vertices[child + 1]);
+        *oneSided = chain->m_oneSided;
+        return true;
+    }
+    return false;
+}
 
 struct SweepQuery {
     World* world;
@@ -24,6 +44,7 @@ struct SweepQuery {
     Sweep sweep;
     bool bullet;
     float fraction; // the earliest time of impact so far, a fraction of the step
+    float core;     // a quarter of the body's smallest size (m)
     const BroadPhase* broadPhase;
     ContactFilter* filter;
 
@@ -37,6 +58,26 @@ struct SweepQuery {
         if (bullet && type == dynamicBody && otherBody->IsBullet()) return true;
         if (!otherBody->IsEnabled()) return true;
         if (!WorldSolver::ShouldCollide(body, otherBody) || !filter->ShouldCollide(fixture, other)) return true;
+
+        // A segment is passed over when the body's centre comes no nearer to its line than a quarter of the body's
+        // smallest size and ends farther than that from it, on the side it started: then the body cannot have
+        // crossed it, the contact stops it, and a fast body sliding along a wall is not held back at every step.
+        // A one-sided segment (which collides on its front only) is passed over too when the centre starts behind
+        // it. (Box2D v3's rule for its chain segments; here also from behind a two-sided one.)
+        Vec2 p1, p2;
+        bool oneSided = false;
+        if (SegmentOf(other->GetShape(), proxy->childIndex, otherBody->GetTransform(), &p1, &p2, &oneSided)) {
+            Vec2 e = p2 - p1;
+            if (e.Normalize() > linearSlop) {
+                float separation1 = Cross(sweep.c0 - p1, e);
+                float separation2 = Cross(sweep.c - p1, e);
+                if (separation1 < 0.0f) {
+                    if (oneSided) return true;
+                    separation1 = -separation1, separation2 = -separation2;
+                }
+                if (separation1 - separation2 < core && separation2 > core) return true;
+            }
+        }
 
         TOIInput input;
         input.proxyA.Set(fixture->GetShape(), childIndex);
@@ -77,6 +118,7 @@ void WorldSolver::SweepBody(World* world, int32_t solverIndex, bool bullet) {
     query.sweep.alpha0 = 0.0f;
     query.bullet = bullet;
     query.fraction = 1.0f;
+    query.core = 0.25f * sim.minExtent;
     query.broadPhase = &world->m_contactManager.m_broadPhase;
     query.statistics = &world->m_contactManager.m_statistics;
     query.filter = world->m_contactManager.m_contactFilter;
@@ -91,8 +133,11 @@ void WorldSolver::SweepBody(World* world, int32_t solverIndex, bool bullet) {
             box.Combine(box0, box1);
             query.fixture = f;
             query.childIndex = child;
-            // A non-bullet meets static bodies only: the tree skips subtrees without one.
-            query.broadPhase->Query(&query, box, bullet ? DynamicTree::allCategories : ProxyCategory(staticBody));
+            // A non-bullet meets static bodies only: their tree alone.
+            if (bullet)
+                query.broadPhase->Query(&query, box);
+            else
+                query.broadPhase->QueryTree(ProxyTree::fixed, &query, box);
         }
     }
     if (query.fraction >= 1.0f) return;

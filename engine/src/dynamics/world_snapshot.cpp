@@ -322,9 +322,29 @@ struct ContactMaterial {
 
 /// What the checking pass learns and the applying pass reuses, and Save's lists: kept by the world from call to
 /// call (World::m_snapshotScratch), so a rollback loop does not allocate them every time.
-struct SnapshotScratch {
-    std::vector<NodeInfo> node;    // per tree node, by id
+/// One broad-phase tree as the checking pass built it in a pool of its own, which the applying pass swaps in (then
+/// it holds the world's old pool).
+struct StagedTree {
     std::vector<int32_t> preorder; // the tree's nodes in the blob's order
+    TreeNode* nodes = nullptr;
+    void** userData = nullptr;
+    uint32_t capacity = 0;
+    uint32_t nodeCount = 0;
+    int32_t root = nullNode;
+    int32_t freeList = nullNode;
+    int32_t leafCount = 0;
+    StagedTree() = default;
+    StagedTree(const StagedTree&) = delete;
+    StagedTree& operator=(const StagedTree&) = delete;
+    ~StagedTree() {
+        std::free(nodes);
+        std::free(userData);
+    }
+};
+
+struct SnapshotScratch {
+    std::vector<NodeInfo> node; // per tree node, by proxy id (both trees: 2 * node + tree)
+    StagedTree trees[proxyTreeCount];
     std::vector<int32_t> stack;
     std::vector<int32_t> childrenSeen;
     std::vector<uint8_t> managerPlaceUsed;
@@ -346,16 +366,9 @@ struct SnapshotScratch {
     std::vector<ContactMaterial> materials;  // their materials, each written once in a run of equal ones
     std::vector<Contact*> oldContacts;       // the world's contacts by array place while they are replaced
     Reader afterContacts{nullptr, 0};        // where the checking pass left the contacts: the joints, which both read
-    int32_t leafCount = 0;
-    int32_t movedCount = 0;
-    // The checking pass's tree, swapped into the world by the applying pass (then it holds the world's old pool).
-    TreeNode* stagedNodes = nullptr;
-    void** stagedUserData = nullptr;
-    uint32_t stagedCapacity = 0;
-    int32_t stagedRoot = nullNode;
-    int32_t stagedNodeCount = 0;
-    int32_t stagedFreeList = nullNode;
-    std::vector<int32_t> stagedMoves;
+    int32_t leafCount = 0;                   // both trees'
+    int32_t movedCount = 0;                  // leaves marked moved, both trees'
+    std::vector<int32_t> stagedMoves;        // the move buffer's proxy ids
     // The checking pass's bodies and fixtures.
     std::vector<int32_t> bodyPlaces; // the bodies' array places when the blob gives them (else the list's reverse)
     std::vector<BodyRecord> bodyRecords;
@@ -364,10 +377,6 @@ struct SnapshotScratch {
     std::vector<FixtureRecord> fixtureRecords;  // in body list order, then fixture list order
     std::vector<FixtureParameters> fixtureParameters;
     std::vector<uint32_t> fixtureProxies; // the fixtures' proxy ids, child by child
-    ~SnapshotScratch() {
-        std::free(stagedNodes);
-        std::free(stagedUserData);
-    }
 };
 
 struct WorldSnapshot {
@@ -398,11 +407,13 @@ struct WorldSnapshot {
     template <bool apply>
     static const char* Load(World* world, Reader& r, SnapshotScratch& s);
 
-    /// The tree, checked and built in the scratch's pool (the checking pass; FinishTree gives it the categories the
-    /// body records name); ApplyTree swaps that pool in (the applying pass, which does not read the section).
-    static const char* CheckTree(Reader& r, SnapshotScratch& s);
-    static void FinishTree(SnapshotScratch& s);
-    static void ApplyTree(World* world, SnapshotScratch& s);
+    /// The trees and the move buffer, checked and built in the scratch's pools (the checking pass; FinishTrees gives
+    /// them the categories the body records name); ApplyTrees swaps those pools in (the applying pass, which does
+    /// not read the section).
+    static const char* CheckTrees(Reader& r, SnapshotScratch& s);
+    static const char* CheckTree(Reader& r, SnapshotScratch& s, int32_t tree);
+    static void FinishTrees(SnapshotScratch& s);
+    static void ApplyTrees(World* world, SnapshotScratch& s);
     /// The bodies and their fixtures, checked and decoded into the scratch's records (the checking pass);
     /// ApplyBodies writes them (the applying pass, which does not read the section).
     static const char* CheckBodies(World* world, Reader& r, SnapshotScratch& s);
@@ -414,7 +425,7 @@ struct WorldSnapshot {
     template <bool apply>
     static const char* LoadJoints(World* world, Reader& r, SnapshotScratch& s);
 
-    static void SaveTree(const DynamicTree& tree, const BroadPhase& broadPhase, Writer& w, uint32_t* streams);
+    static void SaveTree(const DynamicTree& tree, Writer& w, uint32_t* streams);
 };
 
 SnapshotScratch& WorldSnapshot::ScratchOf(const World& world) {
@@ -441,11 +452,9 @@ struct JointWriter {
 
 } // namespace
 
-void WorldSnapshot::SaveTree(const DynamicTree& tree, const BroadPhase& broadPhase, Writer& w, uint32_t* st) {
-    w.Var(static_cast<uint32_t>(tree.m_nodeCapacity));
-    w.Var(static_cast<uint32_t>(tree.m_nodeCount));
-    // Preorder: each node's id with a leaf bit (and a leaf's moved mark), a leaf's fat AABB after it. Internal
-    // boxes and heights follow from the leaves.
+void WorldSnapshot::SaveTree(const DynamicTree& tree, Writer& w, uint32_t* st) {
+    // (The sizes come first, both trees', in Save.) Preorder: each node's id with a leaf bit (and a leaf's moved mark),
+    // a leaf's fat AABB after it. Internal boxes and heights follow from the leaves.
     if (tree.m_root != nullNode) {
         Vec2 lastSize(0.0f, 0.0f);
         int32_t previousId = 0; // ids as differences from the previous node's: neighbours were often made together
@@ -492,18 +501,14 @@ void WorldSnapshot::SaveTree(const DynamicTree& tree, const BroadPhase& broadPha
     uint8_t* p = w.At(runCountAt);
     p[0] = static_cast<uint8_t>(runs), p[1] = static_cast<uint8_t>(runs >> 8);
     p[2] = static_cast<uint8_t>(runs >> 16), p[3] = static_cast<uint8_t>(runs >> 24);
-    // The move buffer, in its order (it is the order of the next pair search's queries).
-    w.Var(static_cast<uint32_t>(broadPhase.m_moveBuffer.size()));
-    for (const int32_t id : broadPhase.m_moveBuffer)
-        w.Var(static_cast<uint32_t>(id + 1));
 }
 
 bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<uint8_t>* out) {
     const ContactManager& cm = world.m_contactManager;
-    const DynamicTree& tree = cm.m_broadPhase.m_tree;
+    const DynamicTree* trees = cm.m_broadPhase.m_trees;
     const std::size_t expected = snapshot::headerSize + 64 + 48 * static_cast<std::size_t>(world.m_bodyCount) +
                                  30 * static_cast<std::size_t>(cm.m_contactCount) +
-                                 22 * static_cast<std::size_t>(tree.m_nodeCount) +
+                                 22 * static_cast<std::size_t>(trees[0].m_nodeCount + trees[1].m_nodeCount) +
                                  128 * static_cast<std::size_t>(world.m_jointCount);
     Writer w(out, expected);
     for (const uint8_t byte : snapshot::magic)
@@ -537,7 +542,14 @@ bool WorldSnapshot::Save(const World& world, bool withDefinitions, std::vector<u
 
     // The broad-phase first: the fixtures' proxy ids are checked against its leaves.
     uint32_t st[s_streamCount] = {};
-    SaveTree(tree, cm.m_broadPhase, w, st);
+    for (const DynamicTree& tree : cm.m_broadPhase.m_trees)
+        w.Var(static_cast<uint32_t>(tree.m_nodeCapacity)), w.Var(static_cast<uint32_t>(tree.m_nodeCount));
+    for (const DynamicTree& tree : cm.m_broadPhase.m_trees)
+        SaveTree(tree, w, st);
+    // The move buffer, in its order (it is the order of the next pair search's queries).
+    w.Var(static_cast<uint32_t>(cm.m_broadPhase.m_moveBuffer.size()));
+    for (const int32_t id : cm.m_broadPhase.m_moveBuffer)
+        w.Var(static_cast<uint32_t>(id + 1));
 
     // The bodies in list order. The list's node k is usually the array's entry n - 1 - k (both follow creation;
     // only destroys differ), so those are asked from memory ahead of the walk.
@@ -868,37 +880,77 @@ struct JointReader {
 
 } // namespace
 
-const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
-    Reader r = in; // a local copy: its position stays in registers
-    const uint32_t capacity = r.Var();
-    const uint32_t nodeCount = r.Var();
-    if (r.Failed() || capacity > snapshot::maxCount || nodeCount > capacity)
-        return "the broad-phase tree's sizes are bad";
-    s.node.assign(capacity, NodeInfo{});
-    s.preorder.clear();
-    s.preorder.reserve(nodeCount);
+const char* WorldSnapshot::CheckTrees(Reader& in, SnapshotScratch& s) {
+    Reader r = in;
+    uint32_t largest = 0;
+    for (StagedTree& tree : s.trees) {
+        tree.nodeCount = 0; // until its sizes are read
+        const uint32_t capacity = r.Var();
+        const uint32_t nodeCount = r.Var();
+        if (r.Failed() || capacity > snapshot::maxCount || nodeCount > capacity)
+            return "a broad-phase tree's sizes are bad";
+        // The tree is built in the scratch's pool, which the applying pass swaps with the world's.
+        if (tree.capacity != capacity) {
+            std::free(tree.nodes);
+            std::free(tree.userData);
+            tree.capacity = 0;
+            tree.nodes =
+                static_cast<TreeNode*>(std::malloc(sizeof(TreeNode) * Max(std::size_t(capacity), std::size_t(1))));
+            tree.userData =
+                static_cast<void**>(std::malloc(sizeof(void*) * Max(std::size_t(capacity), std::size_t(1))));
+            if (tree.nodes == nullptr || tree.userData == nullptr) {
+                std::free(tree.nodes);
+                std::free(tree.userData);
+                tree.nodes = nullptr;
+                tree.userData = nullptr;
+                return "out of memory for a broad-phase tree's pool";
+            }
+            tree.capacity = capacity;
+        }
+        tree.nodeCount = nodeCount;
+        largest = Max(largest, capacity);
+    }
+    // Node records by proxy id: 2 * node + tree.
+    s.node.assign(2 * std::size_t(largest), NodeInfo{});
     s.leafCount = 0;
     s.movedCount = 0;
-    // The tree is built in the scratch's pool, which the applying pass swaps with the world's.
-    if (s.stagedCapacity != capacity) {
-        std::free(s.stagedNodes);
-        std::free(s.stagedUserData);
-        s.stagedCapacity = 0;
-        s.stagedNodes =
-            static_cast<TreeNode*>(std::malloc(sizeof(TreeNode) * Max(std::size_t(capacity), std::size_t(1))));
-        s.stagedUserData = static_cast<void**>(std::malloc(sizeof(void*) * Max(std::size_t(capacity), std::size_t(1))));
-        if (s.stagedNodes == nullptr || s.stagedUserData == nullptr) {
-            std::free(s.stagedNodes);
-            std::free(s.stagedUserData);
-            s.stagedNodes = nullptr;
-            s.stagedUserData = nullptr;
-            return "out of memory for the broad-phase tree's pool";
-        }
-        s.stagedCapacity = capacity;
+    for (int32_t t = 0; t < proxyTreeCount; ++t)
+        if (const char* e = CheckTree(r, s, t)) return e;
+
+    // The move buffer: exactly the leaves marked moved, each once.
+    const std::size_t ids = s.node.size();
+    const uint32_t moveCount = r.Var();
+    if (r.Failed() || moveCount > ids) return "the move buffer is bad";
+    if (static_cast<int32_t>(moveCount) != s.movedCount) return "the move buffer does not match the moved marks";
+    s.stagedMoves.clear();
+    s.stagedMoves.reserve(moveCount);
+    for (uint32_t k = 0; k < moveCount; ++k) {
+        const uint32_t code = r.Var();
+        if (r.Failed() || code == 0 || code - 1 >= ids) return "a moved proxy is out of range";
+        const uint32_t id = code - 1;
+        if (s.node[id].state != 2 || s.node[id].claimed == 2) return "a moved proxy is not a moved leaf";
+        s.node[id].claimed = 2; // temporarily: buffered once
+        s.stagedMoves.push_back(static_cast<int32_t>(id));
     }
+    for (const int32_t id : s.stagedMoves)
+        s.node[static_cast<std::size_t>(id)].claimed = 0;
+    in = r;
+    return nullptr;
+}
+
+const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s, int32_t t) {
+    Reader r = in; // a local copy: its position stays in registers
+    StagedTree& tree = s.trees[t];
+    const uint32_t capacity = tree.capacity;
+    const uint32_t nodeCount = tree.nodeCount;
+    tree.preorder.clear();
+    tree.preorder.reserve(nodeCount);
+    tree.leafCount = 0;
     // Every node is written once below, in preorder or in the free list (a pool they do not cover is refused).
-    TreeNode* nodes = s.stagedNodes;
-    void** userData = s.stagedUserData;
+    TreeNode* nodes = tree.nodes;
+    void** userData = tree.userData;
+    // This tree's nodes' records: node id n at 2 n + t.
+    NodeInfo* info = s.node.data() + t;
     // Preorder: a stack of internal nodes waiting for children, with how many each has been given.
     Vec2 lastSize(0.0f, 0.0f);
     int32_t previousId = 0;
@@ -914,8 +966,9 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
         const bool leaf = (code & 1u) != 0;
         const bool moved = (code & 2u) != 0;
         if (!leaf && moved) return "an internal tree node is marked moved";
-        if (s.node[id].state != 0) return "a broad-phase tree node appears twice";
-        s.node[id].state = leaf ? 2 : 1;
+        NodeInfo& record = info[2 * std::size_t(id)];
+        if (record.state != 0) return "a broad-phase tree node appears twice";
+        record.state = leaf ? 2 : 1;
         TreeNode& node = nodes[id];
         node = TreeNode();
         userData[id] = nullptr;
@@ -929,16 +982,16 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
             if (r.Failed() || !(box.lowerBound.x <= box.upperBound.x) || !(box.lowerBound.y <= box.upperBound.y))
                 return "a proxy's fat AABB is not a box";
             node.aabb = box;
-            ++s.leafCount;
+            ++tree.leafCount;
         }
         if (moved) ++s.movedCount;
         node.height = 0; // internal heights are computed below
         node.moved = moved ? 1 : 0;
-        s.preorder.push_back(static_cast<int32_t>(id));
+        tree.preorder.push_back(static_cast<int32_t>(id));
         if (k == 0) {
             root = static_cast<int32_t>(id);
         } else {
-            if (s.stack.empty()) return "the broad-phase tree has nodes outside it";
+            if (s.stack.empty()) return "a broad-phase tree has nodes outside it";
             const int32_t parent = s.stack.back();
             node.parent = parent;
             if (s.childrenSeen.back() == 0)
@@ -954,28 +1007,28 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
             s.stack.push_back(static_cast<int32_t>(id));
             s.childrenSeen.push_back(0);
             // Heights are 16 bits (and a tree this deep would be useless anyway).
-            if (s.stack.size() > 30000u) return "the broad-phase tree is too deep";
+            if (s.stack.size() > 30000u) return "a broad-phase tree is too deep";
         }
     }
-    if (!s.stack.empty()) return "the broad-phase tree is incomplete";
-    if (nodeCount > 0 && s.leafCount * 2 - 1 != static_cast<int32_t>(nodeCount))
-        return "the broad-phase tree's node count does not match its leaves";
+    if (!s.stack.empty()) return "a broad-phase tree is incomplete";
+    if (nodeCount > 0 && tree.leafCount * 2 - 1 != static_cast<int32_t>(nodeCount))
+        return "a broad-phase tree's node count does not match its leaves";
+    s.leafCount += tree.leafCount;
     // Children follow their parent in preorder: walking it backwards meets every child before its parent. The
-    // categories wait for the body records (FinishTree).
-    for (std::size_t k = s.preorder.size(); k-- > 0;) {
-        TreeNode& node = nodes[s.preorder[k]];
+    // categories wait for the body records (FinishTrees).
+    for (std::size_t k = tree.preorder.size(); k-- > 0;) {
+        TreeNode& node = nodes[tree.preorder[k]];
         if (node.child1 == nullNode) continue;
         const TreeNode& c1 = nodes[node.child1];
         const TreeNode& c2 = nodes[node.child2];
         node.aabb.Combine(c1.aabb, c2.aabb);
         node.height = static_cast<int16_t>(1 + Max(c1.height, c2.height));
     }
-    s.stagedRoot = root;
-    s.stagedNodeCount = static_cast<int32_t>(nodeCount);
+    tree.root = root;
 
     // The free list.
     const uint32_t runCount = r.U32();
-    if (r.Failed() || runCount > capacity) return "the broad-phase free list is bad";
+    if (r.Failed() || runCount > capacity) return "a broad-phase free list is bad";
     uint32_t freeCount = 0;
     int32_t previousFree = nullNode;
     int32_t freeHead = nullNode;
@@ -986,8 +1039,9 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
             return "a broad-phase free run is out of range";
         for (uint32_t i = 0; i < length; ++i) {
             const int32_t id = static_cast<int32_t>(start + i);
-            if (s.node[static_cast<std::size_t>(id)].state != 0) return "a free tree node is also in use";
-            s.node[static_cast<std::size_t>(id)].state = 3;
+            NodeInfo& record = info[2 * std::size_t(id)];
+            if (record.state != 0) return "a free tree node is also in use";
+            record.state = 3;
             nodes[id] = TreeNode();
             userData[id] = nullptr;
             nodes[id].height = -1;
@@ -999,53 +1053,43 @@ const char* WorldSnapshot::CheckTree(Reader& in, SnapshotScratch& s) {
         }
         freeCount += length;
     }
-    if (freeCount + nodeCount != capacity) return "the broad-phase free list does not cover the pool";
-    s.stagedFreeList = freeHead;
-
-    // The move buffer: exactly the leaves marked moved, each once.
-    const uint32_t moveCount = r.Var();
-    if (r.Failed() || moveCount > capacity) return "the move buffer is bad";
-    if (static_cast<int32_t>(moveCount) != s.movedCount) return "the move buffer does not match the moved marks";
-    s.stagedMoves.clear();
-    s.stagedMoves.reserve(moveCount);
-    for (uint32_t k = 0; k < moveCount; ++k) {
-        const uint32_t code = r.Var();
-        if (r.Failed() || code == 0 || code - 1 >= capacity) return "a moved proxy is out of range";
-        const uint32_t id = code - 1;
-        if (s.node[id].state != 2 || s.node[id].claimed == 2) return "a moved proxy is not a moved leaf";
-        s.node[id].claimed = 2; // temporarily: buffered once
-        s.stagedMoves.push_back(static_cast<int32_t>(id));
-    }
-    for (std::size_t id = 0; id < capacity; ++id)
-        if (s.node[id].claimed == 2) s.node[id].claimed = 0;
+    if (freeCount + nodeCount != capacity) return "a broad-phase free list does not cover its pool";
+    tree.freeList = freeHead;
     in = r;
     return nullptr;
 }
 
-void WorldSnapshot::FinishTree(SnapshotScratch& s) {
-    TreeNode* nodes = s.stagedNodes;
-    for (std::size_t k = s.preorder.size(); k-- > 0;) {
-        const int32_t id = s.preorder[k];
-        TreeNode& node = nodes[id];
-        if (node.child1 == nullNode)
-            node.categoryBits = s.node[static_cast<std::size_t>(id)].category; // the blob's body type
-        else
-            node.categoryBits = static_cast<uint8_t>(nodes[node.child1].categoryBits | nodes[node.child2].categoryBits);
+void WorldSnapshot::FinishTrees(SnapshotScratch& s) {
+    for (int32_t t = 0; t < proxyTreeCount; ++t) {
+        StagedTree& tree = s.trees[t];
+        TreeNode* nodes = tree.nodes;
+        for (std::size_t k = tree.preorder.size(); k-- > 0;) {
+            const int32_t id = tree.preorder[k];
+            TreeNode& node = nodes[id];
+            if (node.child1 == nullNode)
+                node.categoryBits = s.node[2 * std::size_t(id) + std::size_t(t)].category; // the blob's body type
+            else
+                node.categoryBits =
+                    static_cast<uint8_t>(nodes[node.child1].categoryBits | nodes[node.child2].categoryBits);
+        }
     }
 }
 
-void WorldSnapshot::ApplyTree(World* world, SnapshotScratch& s) {
+void WorldSnapshot::ApplyTrees(World* world, SnapshotScratch& s) {
     BroadPhase& bp = world->m_contactManager.m_broadPhase;
-    DynamicTree& tree = bp.m_tree;
-    std::swap(tree.m_nodes, s.stagedNodes);
-    std::swap(tree.m_userData, s.stagedUserData);
-    const int32_t capacity = static_cast<int32_t>(s.stagedCapacity);
-    s.stagedCapacity = static_cast<uint32_t>(tree.m_nodeCapacity);
-    tree.m_nodeCapacity = capacity;
-    tree.m_root = s.stagedRoot;
-    tree.m_nodeCount = s.stagedNodeCount;
-    tree.m_proxyCount = s.leafCount;
-    tree.m_freeList = s.stagedFreeList;
+    for (int32_t t = 0; t < proxyTreeCount; ++t) {
+        DynamicTree& tree = bp.m_trees[t];
+        StagedTree& staged = s.trees[t];
+        std::swap(tree.m_nodes, staged.nodes);
+        std::swap(tree.m_userData, staged.userData);
+        const int32_t capacity = static_cast<int32_t>(staged.capacity);
+        staged.capacity = static_cast<uint32_t>(tree.m_nodeCapacity);
+        tree.m_nodeCapacity = capacity;
+        tree.m_root = staged.root;
+        tree.m_nodeCount = static_cast<int32_t>(staged.nodeCount);
+        tree.m_proxyCount = staged.leafCount;
+        tree.m_freeList = staged.freeList;
+    }
     bp.m_moveBuffer.assign(s.stagedMoves.begin(), s.stagedMoves.end());
     bp.m_proxyCount = s.leafCount;
 }
@@ -1180,6 +1224,8 @@ const char* WorldSnapshot::CheckBodies(World* world, Reader& in, SnapshotScratch
                 const uint32_t id = static_cast<uint32_t>(id64);
                 previousProxy = static_cast<int32_t>(id);
                 if (s.node[id].state != 2) return "a fixture's proxy id is not a leaf of the tree";
+                if (BroadPhase::TreeKind(static_cast<int32_t>(id)) != ProxyTreeOf(static_cast<BodyType>(bits & 3u)))
+                    return "a fixture's proxy is not in its body type's tree";
                 if (s.node[id].claimed != 0) return "two fixture children claim the same proxy";
                 s.node[id].claimed = 1;
                 s.node[id].fixture = f;
@@ -1206,7 +1252,7 @@ void WorldSnapshot::ApplyBodies(World* world, SnapshotScratch& s) {
         b->m_worldIndex = s.bodyPlaces.empty() ? bodyCount - 1 - k : s.bodyPlaces[static_cast<std::size_t>(k)];
         world->m_bodies[static_cast<std::size_t>(b->m_worldIndex)] = b;
     }
-    DynamicTree& tree = world->m_contactManager.m_broadPhase.m_tree;
+    BroadPhase& broadPhase = world->m_contactManager.m_broadPhase;
     std::size_t fixtureAt = 0;
     for (int32_t k = 0; k < bodyCount; ++k) {
         if (k + 4 < bodyCount) PrefetchBytes(s.bodies[static_cast<std::size_t>(k + 4)], sizeof(Body));
@@ -1250,8 +1296,10 @@ void WorldSnapshot::ApplyBodies(World* world, SnapshotScratch& s) {
                 proxy->fixture = f;
                 proxy->childIndex = static_cast<int32_t>(i);
                 proxy->proxyId = static_cast<int32_t>(id);
-                proxy->aabb = tree.m_nodes[id].aabb; // the broad-phase box (Fixture::GetAABB)
-                tree.m_userData[id] = proxy;
+                DynamicTree& tree = broadPhase.TreeOf(proxy->proxyId);
+                const int32_t node = BroadPhase::NodeOf(proxy->proxyId);
+                proxy->aabb = tree.m_nodes[node].aabb; // the broad-phase box (Fixture::GetAABB)
+                tree.m_userData[node] = proxy;
             }
             const int32_t childCount = f->m_shape->GetChildCount();
             for (int32_t i = static_cast<int32_t>(fr.proxyCount); i < childCount; ++i)
@@ -1599,14 +1647,14 @@ const char* WorldSnapshot::Load(World* world, Reader& r, SnapshotScratch& s) {
     // The tree, the bodies and the contacts are decoded by the checking pass only; the applying pass writes them
     // from its records and goes on at the joints.
     if (apply) {
-        ApplyTree(world, s);
+        ApplyTrees(world, s);
         ApplyBodies(world, s);
         ApplyContacts(world, s);
         r = s.afterContacts;
     } else {
-        if (const char* e = CheckTree(r, s)) return e;
+        if (const char* e = CheckTrees(r, s)) return e;
         if (const char* e = CheckBodies(world, r, s)) return e;
-        FinishTree(s);
+        FinishTrees(s);
         if (const char* e = CheckContacts(world, r, s)) return e;
         s.afterContacts = r;
     }

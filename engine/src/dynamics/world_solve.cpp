@@ -811,9 +811,8 @@ void WorldSolver::SynchronizeBodies(World* world, int32_t begin, int32_t end) {
         // The island flags are cleared for the next step here (the contacts' were cleared by StoreImpulses).
         b->m_flags &= ~Body::e_islandFlag;
         b->m_islandIndex = -1;
-        Transform xf1;
-        xf1.q.Set(b->m_sweep.a0);
-        xf1.p = b->m_sweep.c0 - Mul(xf1.q, b->m_sweep.localCenter);
+        // From the pose at the start of the step (the sweep's start, without computing its rotation again).
+        const Transform& xf1 = s.sims[i].xf0;
         bool leaves = false;
         for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
             leaves = f->UpdateProxyBoxes(broadPhase, xf1, b->m_xf) || leaves;
@@ -831,8 +830,14 @@ void WorldSolver::UpdateBroadPhase(World* world, const TaskSystem* tasks, void* 
     s.stages.Clear();
     s.stages.Add(SolverStageKind::synchronizeBodies, 0, count, 64, workers);
     RunStages(s.stages, &ExecuteStage, &StageComplete, run, tasks);
-    for (std::size_t i = 0; i < s.bodies.size(); ++i)
-        if (s.moveMarks[i] != 0) s.bodies[i]->SynchronizeFixtures();
+    // The boxes are those the workers computed.
+    for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+        if (s.moveMarks[i] == 0) continue;
+        Body* b = s.bodies[i];
+        const Vec2 displacement = b->m_xf.p - s.sims[i].xf0.p;
+        for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
+            f->MoveProxies(&world->m_contactManager.m_broadPhase, displacement);
+    }
     for (Joint* j : s.joints)
         j->m_islandFlag = false;
     world->m_contactManager.FindNewContacts();
