@@ -277,8 +277,8 @@ PlayedGame PlayAiming(int start) {
 } // namespace
 
 TEST(Cannon, AScriptedPlayerKnocksTheTowerDownAndWinsWithin60Seconds) {
-    // Started at tick 100 the aiming player wins in 26 s with 15 shots (measured), among its quicker games.
-    const PlayedGame game = PlayAiming(100);
+    // Started at tick 80 the aiming player wins in 29 s with 16 shots (measured), near the middle of its range.
+    const PlayedGame game = PlayAiming(80);
     EXPECT_EQ(game.state, "won");
     EXPECT_LT(game.seconds, 50.0f);
     EXPECT_EQ(game.booksStanding, 0);
@@ -299,8 +299,8 @@ TEST(Cannon, AScriptedPlayerKnocksTheTowerDownAndWinsWithin60Seconds) {
 
 TEST(Cannon, TheScriptedPlayerWinsFromMostStartingTicks) {
     // The claim is about the player, not one replay: started at any of 15 ticks it wins at least 12 times (80%),
-    // on average well within the 60 s, and never overheats. Measured: 14 of 15, in 26-46 s, mean 34 s, 15-26
-    // shots; the loss ends with one book standing.
+    // on average well within the 60 s, and never overheats. Measured: 12 of 15, in 26-52 s, mean 33 s, 14-29
+    // shots; the losses end with one book standing.
     int wins = 0;
     float winSeconds = 0.0f;
     for (int start = 0; start < 300; start += 20) {

@@ -135,11 +135,11 @@ class Fixture {
     void DestroyProxies(BroadPhase* broadPhase);
     /// Moves the proxies to cover the sweep from xf1 to xf2.
     void Synchronize(BroadPhase* broadPhase, const Transform& xf1, const Transform& xf2);
-    /// Synchronize's first half, which writes only this fixture's proxies: each proxy's box over the sweep from
-    /// xf1 to xf2; true when a proxy has left its fat AABB, so that Synchronize must move it in the tree.
-    bool UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf1, const Transform& xf2);
-    /// Synchronize's second half, after UpdateProxyBoxes with the same transforms: moves the proxies to the boxes
-    /// it computed, the body's origin having moved by displacement.
+    /// Synchronize's first half, which writes only this fixture's proxies: each proxy's box at xf; true when a
+    /// proxy has left its fat AABB (stretched by displacement, m), so that MoveProxies must move it in the tree.
+    bool UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf, const Vec2& displacement);
+    /// Synchronize's second half, after UpdateProxyBoxes with the same displacement: moves the proxies to the
+    /// boxes it computed.
     void MoveProxies(BroadPhase* broadPhase, const Vec2& displacement);
 
     float m_density = 0.0f;

@@ -108,11 +108,11 @@ void Fixture::Synchronize(BroadPhase* broadPhase, const Transform& xf1, const Tr
     }
 }
 
-bool Fixture::UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf1, const Transform& xf2) {
+bool Fixture::UpdateProxyBoxes(const BroadPhase& broadPhase, const Transform& xf, const Vec2& displacement) {
     bool leaves = false;
     for (int32_t i = 0; i < m_proxyCount; ++i) {
         FixtureProxy* proxy = m_proxies + i;
-        const Vec2 displacement = EndBox(m_shape, proxy, xf1, xf2);
+        m_shape->ComputeAABB(&proxy->aabb, xf, proxy->childIndex);
         leaves = leaves || broadPhase.WouldMove(proxy->proxyId, proxy->aabb, displacement);
     }
     return leaves;

@@ -106,10 +106,15 @@ void WorldSolver::Collide(World* world) {
     // The contacts as the step found them: the second half destroys some (each moves the array's last contact into
     // its place), and visits the rest in this order.
     const int32_t count = static_cast<int32_t>(manager.m_contacts.size());
+    ReserveScratch(&s.narrowContacts, manager.m_contacts.size());
+    ReserveScratch(&s.narrowFates, manager.m_contacts.size());
     s.narrowContacts.assign(manager.m_contacts.begin(), manager.m_contacts.end());
     s.narrowFates.resize(static_cast<std::size_t>(count));
     ContactListener* listener = manager.m_contactListener;
-    if (listener != nullptr) s.oldManifolds.resize(static_cast<std::size_t>(count));
+    if (listener != nullptr) {
+        ReserveScratch(&s.oldManifolds, manager.m_contacts.size());
+        s.oldManifolds.resize(static_cast<std::size_t>(count));
+    }
     s.workerStatistics.assign(static_cast<std::size_t>(WorkerSlots(tasks)), CollisionStatistics{});
 
     NarrowRun run{world, listener != nullptr};

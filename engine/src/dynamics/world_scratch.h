@@ -21,6 +21,13 @@ class Body;
 class Contact;
 class Joint;
 
+/// Makes room for n elements, growing geometrically: a scratch buffer sized to a count each step stops allocating
+/// once the count stops reaching new highs by more than it has grown.
+template <typename T>
+void ReserveScratch(std::vector<T>* v, std::size_t n) {
+    if (v->capacity() < n) v->reserve(n > 2 * v->capacity() ? n : 2 * v->capacity());
+}
+
 /// A contact of the awake set with a body that was asleep when the step began (it may be woken by this step's
 /// contacts and joints): its solver indices are known once the awake set is.
 struct ContactFixup {
@@ -82,6 +89,7 @@ struct WorldScratch {
     std::vector<CollisionStatistics> workerStatistics;
     std::vector<uint8_t> continuousMarks; // per solver index: 1 fast, 2 fast bullet (FinalizeBodies)
     std::vector<uint8_t> moveMarks;       // per solver index: 1 when a proxy left its fat AABB (SynchronizeBodies)
+    std::vector<uint8_t> touchingMarks;   // per solver index: 1 when the body has a touching contact (BuildIslands)
 
     std::vector<int32_t> fastBodies;   // solver indices of fast non-bullet bodies (continuous collision)
     std::vector<int32_t> bulletBodies; // solver indices of fast bullets

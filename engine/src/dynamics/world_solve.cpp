@@ -23,11 +23,6 @@ namespace tumble {
 
 namespace {
 
-template <typename T>
-void Reserve(std::vector<T>* v, std::size_t n) {
-    if (v->capacity() < n) v->reserve(Max(n, 2 * v->capacity()));
-}
-
 /// A rotation advanced by angle h w: q + h w q_perp, normalised (exact enough for the small angles of a substep,
 /// and no trigonometry).
 inline Rot IntegrateRotation(const Rot& q, float deltaAngle) {
@@ -117,21 +112,22 @@ void WorldSolver::BuildIslands(World* world) {
     const std::size_t maxContacts = static_cast<std::size_t>(manager.m_contactCount);
     const std::size_t maxJoints = static_cast<std::size_t>(world->m_jointCount);
     const std::size_t maxBodies = static_cast<std::size_t>(world->m_bodyCount);
-    Reserve(&s.bodies, maxBodies);
-    Reserve(&s.states, maxBodies);
-    Reserve(&s.sims, maxBodies);
-    Reserve(&s.contacts, maxContacts);
-    Reserve(&s.contactEnds, maxContacts);
-    Reserve(&s.contactFixups, maxContacts);
-    Reserve(&s.lanes, maxContacts);
-    Reserve(&s.joints, maxJoints);
-    Reserve(&s.anchoredJoints, maxJoints);
-    Reserve(&s.islandParent, maxBodies);
-    Reserve(&s.islandSize, maxBodies);
-    Reserve(&s.islandSleepTime, maxBodies);
-    Reserve(&s.stack, maxBodies);
-    Reserve(&s.fastBodies, maxBodies);
-    Reserve(&s.bulletBodies, maxBodies);
+    ReserveScratch(&s.bodies, maxBodies);
+    ReserveScratch(&s.states, maxBodies);
+    ReserveScratch(&s.sims, maxBodies);
+    ReserveScratch(&s.contacts, maxContacts);
+    ReserveScratch(&s.contactEnds, maxContacts);
+    ReserveScratch(&s.contactFixups, maxContacts);
+    ReserveScratch(&s.lanes, maxContacts);
+    ReserveScratch(&s.joints, maxJoints);
+    ReserveScratch(&s.anchoredJoints, maxJoints);
+    ReserveScratch(&s.islandParent, maxBodies);
+    ReserveScratch(&s.islandSize, maxBodies);
+    ReserveScratch(&s.touchingMarks, maxBodies);
+    ReserveScratch(&s.islandSleepTime, maxBodies);
+    ReserveScratch(&s.stack, maxBodies);
+    ReserveScratch(&s.fastBodies, maxBodies);
+    ReserveScratch(&s.bulletBodies, maxBodies);
     s.bodies.clear();
     s.contacts.clear();
     s.contactEnds.clear();
@@ -139,6 +135,7 @@ void WorldSolver::BuildIslands(World* world) {
     s.joints.clear();
     s.islandParent.clear();
     s.islandSize.clear();
+    s.touchingMarks.clear();
     s.stack.clear();
 
     // A body gets its solver index, and its own island, when it joins the awake set; joining wakes it (without
@@ -150,6 +147,7 @@ void WorldSolver::BuildIslands(World* world) {
         s.bodies.push_back(body);
         s.islandParent.push_back(index);
         s.islandSize.push_back(1);
+        s.touchingMarks.push_back(0);
     };
     const auto inAwakeSet = [](const Body* body) { return body->m_islandIndex >= 0; };
     // A sleeping body that a touching contact or a joint ties to the awake set wakes, with its island.
@@ -162,6 +160,11 @@ void WorldSolver::BuildIslands(World* world) {
     const bool islands = world->m_allowSleep;
     const auto link = [&s, islands](const Body* a, const Body* b) {
         if (islands) JoinIslands(s.islandParent, s.islandSize, a->m_islandIndex, b->m_islandIndex);
+    };
+    // A body with a touching contact: its proxies' fat boxes are not stretched along its motion (UpdateBroadPhase).
+    const auto markTouching = [&s](const Body* a, const Body* b) {
+        if (a->m_islandIndex >= 0) s.touchingMarks[static_cast<std::size_t>(a->m_islandIndex)] = 1;
+        if (b->m_islandIndex >= 0) s.touchingMarks[static_cast<std::size_t>(b->m_islandIndex)] = 1;
     };
     // A contact's solver indices are those of its bodies now; a fixup brings them up to date at the end.
     const auto addContact = [&s](Contact* contact) {
@@ -207,7 +210,10 @@ void WorldSolver::BuildIslands(World* world) {
         const bool settledA = awakeA || bodyA->GetType() == staticBody;
         const bool settledB = awakeB || bodyB->GetType() == staticBody;
         if (settledA && settledB) {
-            if (awakeA && awakeB && contact->IsTouching()) link(bodyA, bodyB);
+            if (contact->IsTouching()) {
+                markTouching(bodyA, bodyB);
+                if (awakeA && awakeB) link(bodyA, bodyB);
+            }
             continue;
         }
         s.contactFixups.push_back({static_cast<int32_t>(s.contacts.size()) - 1});
@@ -273,7 +279,9 @@ void WorldSolver::BuildIslands(World* world) {
         const Body* bodyA = contact->m_bodyA;
         const Body* bodyB = contact->m_bodyB;
         s.contactEnds[k] = {bodyA->m_islandIndex, bodyB->m_islandIndex};
-        if (contact->IsTouching() && inAwakeSet(bodyA) && inAwakeSet(bodyB)) link(bodyA, bodyB);
+        if (!contact->IsTouching()) continue;
+        markTouching(bodyA, bodyB);
+        if (inAwakeSet(bodyA) && inAwakeSet(bodyB)) link(bodyA, bodyB);
     }
     for (const Joint* joint : s.joints) {
         if (inAwakeSet(joint->m_bodyA) && inAwakeSet(joint->m_bodyB)) link(joint->m_bodyA, joint->m_bodyB);
@@ -462,11 +470,11 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
             const std::vector<int32_t>& overflow = s.graph.Overflow();
             for (std::size_t k = 0; k < overflow.size(); ++k)
                 s.lanes[static_cast<std::size_t>(overflow[k])] = -1 - static_cast<int32_t>(k);
-            Reserve(wide, static_cast<std::size_t>(begin));
+            ReserveScratch(wide, static_cast<std::size_t>(begin));
             wide->resize(static_cast<std::size_t>(begin));
             s.wideCount = begin;
             // And the other way: each lane's contact, -1 for a colour's unused last lanes.
-            Reserve(&s.laneContacts, static_cast<std::size_t>(begin * width));
+            ReserveScratch(&s.laneContacts, static_cast<std::size_t>(begin * width));
             s.laneContacts.assign(static_cast<std::size_t>(begin * width), -1);
             for (int32_t k = 0; k < contactCount; ++k) {
                 const int32_t place = s.lanes[static_cast<std::size_t>(k)];
@@ -478,7 +486,7 @@ void WorldSolver::PrepareConstraints(World* world, StepContext* context) {
         plan(&s.widePortable);
     else
         plan(&s.wide);
-    Reserve(&s.overflowConstraints, s.graph.Overflow().size());
+    ReserveScratch(&s.overflowConstraints, s.graph.Overflow().size());
     s.overflowConstraints.resize(s.graph.Overflow().size());
 }
 
@@ -811,11 +819,13 @@ void WorldSolver::SynchronizeBodies(World* world, int32_t begin, int32_t end) {
         // The island flags are cleared for the next step here (the contacts' were cleared by StoreImpulses).
         b->m_flags &= ~Body::e_islandFlag;
         b->m_islandIndex = -1;
-        // From the pose at the start of the step (the sweep's start, without computing its rotation again).
-        const Transform& xf1 = s.sims[i].xf0;
+        // The fat boxes are stretched along the step's motion (from the pose at its start), unless the body
+        // touches something: then it is in a pile or on the ground, whose bodies move with it, and a stretch would
+        // only pair it with those ahead of it (docs/dynamic-tree.md, "Fat AABBs and motion").
+        const Vec2 displacement = s.touchingMarks[i] != 0 ? Vec2(0.0f, 0.0f) : b->m_xf.p - s.sims[i].xf0.p;
         bool leaves = false;
         for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
-            leaves = f->UpdateProxyBoxes(broadPhase, xf1, b->m_xf) || leaves;
+            leaves = f->UpdateProxyBoxes(broadPhase, b->m_xf, displacement) || leaves;
         s.moveMarks[i] = leaves ? 1 : 0;
     }
 }
@@ -834,7 +844,7 @@ void WorldSolver::UpdateBroadPhase(World* world, const TaskSystem* tasks, void* 
     for (std::size_t i = 0; i < s.bodies.size(); ++i) {
         if (s.moveMarks[i] == 0) continue;
         Body* b = s.bodies[i];
-        const Vec2 displacement = b->m_xf.p - s.sims[i].xf0.p;
+        const Vec2 displacement = s.touchingMarks[i] != 0 ? Vec2(0.0f, 0.0f) : b->m_xf.p - s.sims[i].xf0.p;
         for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
             f->MoveProxies(&world->m_contactManager.m_broadPhase, displacement);
     }
