@@ -169,7 +169,6 @@ TEST(ContinuousCollision, AOneSidedSegmentStopsAFastBodyInFrontAndLetsOneOutFrom
     front->SetLinearVelocity(Vec2(-200.0f, 0.0f));
     Body* behind = scenes::Ball(&world, Vec2(wallX - 10.3f, -1.0f), 0.05f, {.density = 10.0f});
     behind->SetLinearVelocity(Vec2(200.0f, 0.0f));
-    world.ResetStatistics();
     scenes::StepWorld(&world, 20);
     EXPECT_GT(front->GetPosition().x, wallX) << "met on the segment's front";
     EXPECT_GT(behind->GetPosition().x, wallX + 20.0f) << "let through from behind"; // at 120 m/s, the speed limit

@@ -58,7 +58,7 @@ class BroadPhase {
     void TouchProxy(int32_t proxyId);
 
     /// True when proxyId names a live proxy.
-    bool IsProxy(int32_t proxyId) const { return proxyId >= 0 && m_trees[proxyId & 1].IsProxy(proxyId >> 1); }
+    bool IsProxy(int32_t proxyId) const { return proxyId >= 0 && TreeOf(proxyId).IsProxy(NodeOf(proxyId)); }
     /// The tree that holds a proxy (the id says it; no check).
     static ProxyTree TreeKind(int32_t proxyId) { return static_cast<ProxyTree>(proxyId & 1); }
     /// The proxy's fat AABB (m). For an invalid id, reports and returns an empty box at the origin.

@@ -60,11 +60,11 @@ void BroadPhase::TouchProxy(int32_t proxyId) {
 
 const AABB& BroadPhase::GetFatAABB(int32_t proxyId) const {
     // The tree reports a bad node itself (a negative id gives a negative node).
-    return m_trees[proxyId & 1].GetFatAABB(NodeOf(proxyId));
+    return TreeOf(proxyId).GetFatAABB(NodeOf(proxyId));
 }
 
 void* BroadPhase::GetUserData(int32_t proxyId) const {
-    return m_trees[proxyId & 1].GetUserData(NodeOf(proxyId));
+    return TreeOf(proxyId).GetUserData(NodeOf(proxyId));
 }
 
 bool BroadPhase::TestOverlap(int32_t proxyIdA, int32_t proxyIdB) const {

@@ -23,6 +23,14 @@ namespace tumble {
 
 namespace {
 
+/// How far body i's proxies' fat boxes are stretched along its motion: the step's displacement from its pose at the
+/// start, unless the body touches something (then it is in a pile or on the ground, whose bodies move with it, and a
+/// stretch would only pair it with those ahead of it: docs/dynamic-tree.md, "Fat AABBs and motion").
+inline Vec2 ProxyDisplacement(const WorldScratch& s, std::size_t i) {
+    if (s.touchingMarks[i] != 0) return Vec2(0.0f, 0.0f);
+    return s.bodies[i]->GetTransform().p - s.sims[i].xf0.p;
+}
+
 /// A rotation advanced by angle h w: q + h w q_perp, normalised (exact enough for the small angles of a substep,
 /// and no trigonometry).
 inline Rot IntegrateRotation(const Rot& q, float deltaAngle) {
@@ -819,10 +827,7 @@ void WorldSolver::SynchronizeBodies(World* world, int32_t begin, int32_t end) {
         // The island flags are cleared for the next step here (the contacts' were cleared by StoreImpulses).
         b->m_flags &= ~Body::e_islandFlag;
         b->m_islandIndex = -1;
-        // The fat boxes are stretched along the step's motion (from the pose at its start), unless the body
-        // touches something: then it is in a pile or on the ground, whose bodies move with it, and a stretch would
-        // only pair it with those ahead of it (docs/dynamic-tree.md, "Fat AABBs and motion").
-        const Vec2 displacement = s.touchingMarks[i] != 0 ? Vec2(0.0f, 0.0f) : b->m_xf.p - s.sims[i].xf0.p;
+        const Vec2 displacement = ProxyDisplacement(s, i);
         bool leaves = false;
         for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
             leaves = f->UpdateProxyBoxes(broadPhase, b->m_xf, displacement) || leaves;
@@ -843,9 +848,8 @@ void WorldSolver::UpdateBroadPhase(World* world, const TaskSystem* tasks, void* 
     // The boxes are those the workers computed.
     for (std::size_t i = 0; i < s.bodies.size(); ++i) {
         if (s.moveMarks[i] == 0) continue;
-        Body* b = s.bodies[i];
-        const Vec2 displacement = s.touchingMarks[i] != 0 ? Vec2(0.0f, 0.0f) : b->m_xf.p - s.sims[i].xf0.p;
-        for (Fixture* f = b->m_fixtureList; f != nullptr; f = f->m_next)
+        const Vec2 displacement = ProxyDisplacement(s, i);
+        for (Fixture* f = s.bodies[i]->m_fixtureList; f != nullptr; f = f->m_next)
             f->MoveProxies(&world->m_contactManager.m_broadPhase, displacement);
     }
     for (Joint* j : s.joints)
