@@ -21,6 +21,8 @@ class BlockAllocator {
     static constexpr int32_t blockSizeCount = 14;
     /// The guaranteed alignment of every returned pointer (bytes).
     static constexpr int32_t alignment = 16;
+    /// The alignment of each chunk (a cache line): a block whose size class is a multiple of it starts a line.
+    static constexpr int32_t chunkAlignment = 64;
 
     BlockAllocator();
     /// Returns every chunk to the heap (blocks still in use become invalid).

@@ -141,25 +141,33 @@ class Contact {
     /// listener (if any) of Begin/End/PreSolve; oldManifold is the one UpdateManifold gave (for PreSolve).
     void ReportUpdate(ContactListener* listener, const Manifold& oldManifold);
 
-    // What the narrow phase reads of every contact comes first, in one cache line: the flags, the bodies (the
-    // fixtures' own, kept here for fewer pointer hops), the proxies' pair key and the shapes.
+    // The fields in four 64-byte cache lines first (a contact's block is line-aligned: BlockAllocator's chunks
+    // are, and its 384-byte size class is six lines), each read or written whole by the passes over contacts:
+    // line 0, what the narrow phase reads of every contact: the flags, the bodies (the fixtures' own, kept here for
+    // fewer pointer hops), the proxies' pair key and the shapes with their radii.
     uint32_t m_flags = 0;
     int32_t m_managerIndex = -1; // place in ContactManager::m_contacts
     Body* m_bodyA = nullptr;
     Body* m_bodyB = nullptr;
     uint64_t m_pairKey = 0; // PairSet::Key of its two proxies, for the contact manager's pair set
-    // The shapes and their radii, for the narrow phase and the solver.
     const Shape* m_shapeA = nullptr;
     const Shape* m_shapeB = nullptr;
     EvaluateFunction m_evaluate = nullptr;
     float m_radiusA = 0.0f;
     float m_radiusB = 0.0f;
-    // Then what the narrow phase updates (contact.cpp prefetches these lines).
+    // Lines 1 and 2, what the narrow phase updates and the solver stores its impulses into.
+    Manifold m_manifold{};       // the touching points: what the program sees
+    Manifold m_solverManifold{}; // the touching and the speculative points: what the solver sees
+    // Line 3: with line 2, all the solver's preparation reads of a contact whose bodies are both in the awake set.
+    WorldManifold m_worldManifold; // m_solverManifold in world space at this step's transforms, for the solver
+    float m_friction = 0.0f;
+    float m_restitution = 0.0f;
+    float m_restitutionThreshold = 0.0f;
+    float m_tangentSpeed = 0.0f;
     int32_t m_indexA = 0;
     int32_t m_indexB = 0;
-    Manifold m_manifold{};         // the touching points: what the program sees
-    Manifold m_solverManifold{};   // the touching and the speculative points: what the solver sees
-    WorldManifold m_worldManifold; // m_solverManifold in world space at this step's transforms, for the solver
+    int32_t m_toiCount = 0;
+    float m_toi = 1.0f;
     // The links, read when a body's contacts are walked, and the fixtures.
     Contact* m_prev = nullptr;
     Contact* m_next = nullptr;
@@ -167,13 +175,7 @@ class Contact {
     ContactEdge m_nodeB;
     Fixture* m_fixtureA = nullptr;
     Fixture* m_fixtureB = nullptr;
-    int32_t m_toiCount = 0;
-    float m_toi = 1.0f;
     int32_t m_toiCandidate = -1; // index in the step's time-of-impact candidates, -1 when it can have no event
-    float m_friction = 0.0f;
-    float m_restitution = 0.0f;
-    float m_restitutionThreshold = 0.0f;
-    float m_tangentSpeed = 0.0f;
 };
 
 } // namespace tumble

@@ -30,7 +30,8 @@ constexpr std::array<std::uint8_t, BlockAllocator::maxBlockSize + 1> MakeSizeCla
 }
 constexpr std::array<std::uint8_t, BlockAllocator::maxBlockSize + 1> sizeClass = MakeSizeClassTable();
 
-constexpr std::align_val_t align{static_cast<std::size_t>(BlockAllocator::alignment)};
+static_assert(BlockAllocator::chunkAlignment % BlockAllocator::alignment == 0);
+constexpr std::align_val_t align{static_cast<std::size_t>(BlockAllocator::chunkAlignment)};
 
 void* AlignedNew(std::size_t bytes) {
     return ::operator new(bytes, align, std::nothrow);

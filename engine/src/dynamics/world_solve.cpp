@@ -347,17 +347,29 @@ void WorldSolver::PrepareContact(World* world, const StepContext& context, std::
     const WorldScratch& s = *world->m_scratch;
     const Contact* contact = s.contacts[k];
     const ContactEnds ends = s.contactEnds[k];
+    // A body is read only when it has no solver index (the contact's line with the body pointers is not needed
+    // otherwise).
+    const Body* bodyA = ends.indexA >= 0 ? nullptr : contact->m_bodyA;
+    const Body* bodyB = ends.indexB >= 0 ? nullptr : contact->m_bodyB;
     PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
-                             SideOf(context, contact->m_bodyA, ends.indexA), ends.indexA,
-                             SideOf(context, contact->m_bodyB, ends.indexB), ends.indexB, out);
+                             SideOf(context, bodyA, ends.indexA), ends.indexA, SideOf(context, bodyB, ends.indexB),
+                             ends.indexB, out);
 }
 
 void WorldSolver::PrefetchContact(const World* world, const StepContext& context, std::size_t k) {
     const WorldScratch& s = *world->m_scratch;
-    PrefetchBytes(s.contacts[k], sizeof(Contact));
+    const Contact* contact = s.contacts[k];
+    // The two lines the preparation reads (contact.h): the solver manifold, the world manifold and the material.
+    PrefetchBytes(&contact->m_solverManifold, sizeof(Manifold) + sizeof(WorldManifold) + 4 * sizeof(float));
     const ContactEnds ends = s.contactEnds[k];
-    if (ends.indexA >= 0) PrefetchBytes(&context.sims[ends.indexA], sizeof(BodySim));
-    if (ends.indexB >= 0) PrefetchBytes(&context.sims[ends.indexB], sizeof(BodySim));
+    if (ends.indexA >= 0)
+        PrefetchBytes(&context.sims[ends.indexA], sizeof(BodySim));
+    else
+        PrefetchBytes(contact, cacheLineBytes);
+    if (ends.indexB >= 0)
+        PrefetchBytes(&context.sims[ends.indexB], sizeof(BodySim));
+    else
+        PrefetchBytes(contact, cacheLineBytes);
 }
 
 namespace {
