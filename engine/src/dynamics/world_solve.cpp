@@ -202,10 +202,10 @@ void WorldSolver::BuildIslands(World* world) {
     const std::vector<Contact*>& solverContacts = manager.m_solverContacts;
     const std::size_t solverContactCount = solverContacts.size();
     for (std::size_t i = 0; i < solverContactCount; ++i) {
-        if (i + 8 < solverContactCount) PrefetchBytes(solverContacts[i + 8], sizeof(Contact));
-        if (i + 4 < solverContactCount) {
-            PrefetchBytes(solverContacts[i + 4]->m_bodyA, 2 * cacheLineBytes);
-            PrefetchBytes(solverContacts[i + 4]->m_bodyB, 2 * cacheLineBytes);
+        if (i + 32 < solverContactCount) PrefetchBytes(solverContacts[i + 32], cacheLineBytes);
+        if (i + 16 < solverContactCount) {
+            PrefetchBytes(solverContacts[i + 16]->m_bodyA, cacheLineBytes);
+            PrefetchBytes(solverContacts[i + 16]->m_bodyB, cacheLineBytes);
         }
         Contact* contact = solverContacts[i];
         // A listener may have changed it after the narrow phase.
