@@ -418,6 +418,20 @@ ContactImpulses ImpulsesOfContact(const WorldScratch& s, const std::vector<WideC
 
 } // namespace
 
+namespace {
+
+/// The lines ImpulsesOfContact reads of contact k's lane: each point's four impulses.
+template <typename W>
+void PrefetchImpulses(const WorldScratch& s, const std::vector<WideContact<W>>& wide, std::size_t k) {
+    const int32_t place = s.lanes[k];
+    if (place < 0) return;
+    const WideContact<W>& constraint = wide[static_cast<std::size_t>(place / W::width)];
+    for (const WidePoint<W>& point : constraint.points)
+        PrefetchBytes(&point.normalImpulse, 4 * sizeof(W));
+}
+
+} // namespace
+
 ContactImpulses WorldSolver::ImpulsesOfContact(const World* world, std::size_t k) {
     const WorldScratch& s = *world->m_scratch;
     return world->m_portableLanes ? tumble::ImpulsesOfContact(s, s.widePortable, k)
@@ -591,6 +605,13 @@ void WorldSolver::StoreImpulses(World* world, int32_t begin, int32_t end) {
     for (int32_t n = begin; n < end; ++n) {
         const std::size_t i = static_cast<std::size_t>(n);
         if (n + 8 < end) PrefetchBytes(s.contacts[i + 8], sizeof(Contact));
+        // The lanes are in colour order, not the contacts': their impulses are asked for well ahead.
+        if (n + 16 < end) {
+            if (world->m_portableLanes)
+                PrefetchImpulses(s, s.widePortable, i + 16);
+            else
+                PrefetchImpulses(s, s.wide, i + 16);
+        }
         Contact* contact = s.contacts[i];
         contact->m_flags &= ~Contact::e_islandFlag; // here rather than in a pass of its own: one visit per contact
         Manifold& manifold = contact->m_solverManifold;
