@@ -316,9 +316,11 @@ void World::DestroyJointAndGears(Joint* j) {
 void World::SetAllowSleeping(bool flag) {
     if (flag == m_allowSleep) return;
     m_allowSleep = flag;
-    if (!m_allowSleep) {
-        for (Body* b = m_bodyList; b != nullptr; b = b->m_next)
-            b->SetAwake(true);
+    // The step keeps no sleep timers while sleeping is off (Box2D 2.4's rule), so they start again from zero: a
+    // body sleeps once it has rested timeToSleep with sleeping allowed.
+    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
+        if (!m_allowSleep) b->SetAwake(true);
+        b->m_sleepTime = 0.0f;
     }
 }
 
@@ -439,9 +441,16 @@ void World::SetRestitutionThreshold(float speed) {
 }
 
 void World::ClearForces() {
-    for (Body* b = m_bodyList; b != nullptr; b = b->m_next) {
-        b->m_force.SetZero();
-        b->m_torque = 0.0f;
+    // Through the array, not the list: the bodies' loads are independent (and asked for ahead), and a body with no
+    // force is only read, so its line is not written back.
+    const std::size_t count = m_bodies.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + 16 < count) __builtin_prefetch(&m_bodies[i + 16]->m_force);
+        Body* b = m_bodies[i];
+        if (b->m_force.x != 0.0f || b->m_force.y != 0.0f || b->m_torque != 0.0f) {
+            b->m_force.SetZero();
+            b->m_torque = 0.0f;
+        }
     }
 }
 

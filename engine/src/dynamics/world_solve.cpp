@@ -820,19 +820,18 @@ void WorldSolver::ReportPostSolve(World* world, const StepContext& context) {
 }
 
 void WorldSolver::Sleep(World* world, const StepContext& context) {
+    // No timers while sleeping is off (World::SetAllowSleeping restarts them).
+    if (!world->m_allowSleep) return;
     WorldScratch& s = *world->m_scratch;
     constexpr float linTolSqr = linearSleepTolerance * linearSleepTolerance;
     constexpr float angTolSqr = angularSleepTolerance * angularSleepTolerance;
     const float dt = context.dt;
     const int32_t count = static_cast<int32_t>(s.bodies.size());
-    const bool islands = world->m_allowSleep; // BuildIslands joined none otherwise
-    s.islandSleepTime.assign(islands ? s.bodies.size() : 0, 3.4e38f);
+    s.islandSleepTime.assign(s.bodies.size(), 3.4e38f);
     // Each body's timer, and each island's least.
-    float noIsland = 0.0f;
     for (int32_t i = 0; i < count; ++i) {
         Body* b = s.bodies[static_cast<std::size_t>(i)];
-        float& islandTime =
-            islands ? s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))] : noIsland;
+        float& islandTime = s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))];
         if ((b->m_flags & Body::e_autoSleepFlag) == 0 || b->m_angularVelocity * b->m_angularVelocity > angTolSqr ||
             Dot(b->m_linearVelocity, b->m_linearVelocity) > linTolSqr) {
             b->m_sleepTime = 0.0f;
@@ -842,7 +841,6 @@ void WorldSolver::Sleep(World* world, const StepContext& context) {
             islandTime = Min(islandTime, b->m_sleepTime);
         }
     }
-    if (!islands) return;
     // An island sleeps as a whole.
     for (int32_t i = 0; i < count; ++i) {
         if (s.islandSleepTime[static_cast<std::size_t>(FindIsland(s.islandParent, i))] >= timeToSleep)
