@@ -68,6 +68,22 @@ TEST(Sleep, VelocityForcesAndSleepSwitchesWake) {
     EXPECT_TRUE(box->IsAwake());
 }
 
+// Box2D 2.4's rule: no sleep timers run while the world does not allow sleeping, so a box that rested all that
+// time still needs timeToSleep (0.5 s) of rest once sleeping is allowed again.
+TEST(Sleep, TimersStartAgainWhenSleepingIsAllowedAgain) {
+    World world(Vec2(0.0f, -10.0f));
+    world.SetAllowSleeping(false);
+    scenes::Ground(&world);
+    Body* box = scenes::Box(&world, Vec2(0.0f, 0.5f + scenes::restGap), 0.5f, 0.5f);
+    scenes::StepWorld(&world, 120);
+    ASSERT_TRUE(box->IsAwake());
+    world.SetAllowSleeping(true);
+    scenes::StepWorld(&world, 20); // a third of a second
+    EXPECT_TRUE(box->IsAwake());
+    scenes::StepWorld(&world, 20);
+    EXPECT_FALSE(box->IsAwake());
+}
+
 TEST(Sleep, SleepingBodiesCostNoContactUpdates) {
     World world(Vec2(0.0f, -10.0f));
     scenes::Ground(&world);
