@@ -50,6 +50,7 @@ struct WorldScratch {
     std::vector<Body*> bodies;               // awake non-static bodies: a body's solver index is its position
     std::vector<BodyState> states;           // parallel to bodies
     std::vector<BodySim> sims;               // parallel to bodies
+    std::vector<ContactSide> contactSides;   // parallel to bodies: what the contacts' preparation reads of each
     std::vector<Contact*> contacts;          // enabled, non-sensor contacts with solver points of the awake set
     std::vector<ContactEnds> contactEnds;    // parallel to contacts
     std::vector<ContactFixup> contactFixups; // contacts with a body asleep as the step began

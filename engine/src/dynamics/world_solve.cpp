@@ -67,21 +67,11 @@ SolverBodyRef WorldSolver::SolverBodyRefOf(const Body* body) {
     return ref;
 }
 
-ContactSide WorldSolver::SideOf(const StepContext& context, const Body* body, int32_t index) {
+ContactSide WorldSolver::SideOf(const WorldScratch& s, const Body* body, int32_t index) {
+    // An awake body's copy made by PrepareBodies: contiguous, where the body is not.
+    if (index >= 0) return s.contactSides[static_cast<std::size_t>(index)];
     ContactSide side;
-    side.inAwakeSet = index >= 0;
-    if (index < 0) {
-        side.center = body->m_sweep.c; // static or asleep: immovable here, at rest
-        return side;
-    }
-    // The body's copies in the solver's arrays (PrepareBodies): contiguous, where the body is not.
-    const BodySim& sim = context.sims[index];
-    const BodyState& state = context.states[index];
-    side.center = sim.center0;
-    side.v = state.v;
-    side.w = state.w;
-    side.invMass = sim.invMass; // zero for a kinematic body
-    side.invI = sim.invI;
+    side.center = body->m_sweep.c; // static or asleep: immovable here, at rest
     return side;
 }
 
@@ -123,6 +113,7 @@ void WorldSolver::BuildIslands(World* world) {
     ReserveScratch(&s.bodies, maxBodies);
     ReserveScratch(&s.states, maxBodies);
     ReserveScratch(&s.sims, maxBodies);
+    ReserveScratch(&s.contactSides, maxBodies);
     ReserveScratch(&s.contacts, maxContacts);
     ReserveScratch(&s.contactEnds, maxContacts);
     ReserveScratch(&s.contactFixups, maxContacts);
@@ -340,6 +331,13 @@ void WorldSolver::PrepareBodies(World* world, StepContext* context, int32_t begi
             sim.linearDampingFactor = 1.0f;
             sim.angularDampingFactor = 1.0f;
         }
+        ContactSide& side = s.contactSides[static_cast<std::size_t>(i)];
+        side.center = sim.center0;
+        side.v = state.v;
+        side.w = state.w;
+        side.invMass = sim.invMass; // zero for a kinematic body
+        side.invI = sim.invI;
+        side.inAwakeSet = true;
     }
 }
 
@@ -352,24 +350,24 @@ void WorldSolver::PrepareContact(World* world, const StepContext& context, std::
     const Body* bodyA = ends.indexA >= 0 ? nullptr : contact->m_bodyA;
     const Body* bodyB = ends.indexB >= 0 ? nullptr : contact->m_bodyB;
     PrepareContactConstraint(contact, contact->m_solverManifold, contact->m_worldManifold, context,
-                             SideOf(context, bodyA, ends.indexA), ends.indexA, SideOf(context, bodyB, ends.indexB),
-                             ends.indexB, out);
+                             SideOf(s, bodyA, ends.indexA), ends.indexA, SideOf(s, bodyB, ends.indexB), ends.indexB,
+                             out);
 }
 
-void WorldSolver::PrefetchContact(const World* world, const StepContext& context, std::size_t k) {
+void WorldSolver::PrefetchContact(const World* world, std::size_t k) {
     const WorldScratch& s = *world->m_scratch;
     const Contact* contact = s.contacts[k];
     // The two lines the preparation reads (contact.h): the solver manifold, the world manifold and the material.
     PrefetchBytes(&contact->m_solverManifold, sizeof(Manifold) + sizeof(WorldManifold) + 4 * sizeof(float));
     const ContactEnds ends = s.contactEnds[k];
     if (ends.indexA >= 0)
-        PrefetchBytes(&context.sims[ends.indexA], sizeof(BodySim));
+        __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexA)]);
     else
-        PrefetchBytes(contact, cacheLineBytes);
+        __builtin_prefetch(contact);
     if (ends.indexB >= 0)
-        PrefetchBytes(&context.sims[ends.indexB], sizeof(BodySim));
+        __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexB)]);
     else
-        PrefetchBytes(contact, cacheLineBytes);
+        __builtin_prefetch(contact);
 }
 
 namespace {
@@ -383,10 +381,10 @@ void PrepareContactsInto(World* world, WorldScratch& s, std::vector<WideContact<
     const int32_t wideCount = s.wideCount;
     const int32_t* laneContacts = s.laneContacts.data();
     // The contacts (and bodies) of the wide constraint `ahead` places on.
-    const auto prefetch = [world, &context, laneContacts](int32_t wi) {
+    const auto prefetch = [world, laneContacts](int32_t wi) {
         for (int32_t lane = 0; lane < width; ++lane) {
             const int32_t k = laneContacts[wi * width + lane];
-            if (k >= 0) WorldSolver::PrefetchContact(world, context, static_cast<std::size_t>(k));
+            if (k >= 0) WorldSolver::PrefetchContact(world, static_cast<std::size_t>(k));
         }
     };
     constexpr int32_t ahead = 2;
@@ -915,6 +913,7 @@ void WorldSolver::Step(World* world, float dt, int32_t subStepCount, Profile* pr
     const int32_t bodyCount = static_cast<int32_t>(s.bodies.size());
     s.states.resize(s.bodies.size());
     s.sims.resize(s.bodies.size());
+    s.contactSides.resize(s.bodies.size());
     s.continuousMarks.resize(s.bodies.size());
     context.states = s.states.data();
     context.sims = s.sims.data();

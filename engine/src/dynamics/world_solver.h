@@ -48,7 +48,7 @@ struct WorldSolver {
     static constexpr uint32_t solverContactMask = solverContactFlags | Contact::e_sensorFlag;
 
     /// A contact's body as the step starts, from the solver's arrays when it has a solver index (index >= 0).
-    static ContactSide SideOf(const StepContext& context, const Body* body, int32_t index);
+    static ContactSide SideOf(const WorldScratch& s, const Body* body, int32_t index);
     static SolverBodyRef SolverBodyRefOf(const Body* body);
 
     /// The awake set: the awake bodies, the narrow phase's contacts with points and the joints between them,
@@ -69,7 +69,7 @@ struct WorldSolver {
     static void PrepareContacts(World* world, const StepContext& context, int32_t begin, int32_t end);
     /// The constraint of the awake set's contact k; what it reads of the contact and its bodies, prefetched.
     static void PrepareContact(World* world, const StepContext& context, std::size_t k, ContactConstraint* out);
-    static void PrefetchContact(const World* world, const StepContext& context, std::size_t k);
+    static void PrefetchContact(const World* world, std::size_t k);
     /// Contact k's impulses after the solve, from its lane or its overflow place.
     static ContactImpulses ImpulsesOfContact(const World* world, std::size_t k);
     static void PrepareConstraints(World* world, StepContext* context);

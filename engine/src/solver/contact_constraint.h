@@ -50,14 +50,16 @@ struct ContactConstraint {
     int32_t pointCount = 0;
 };
 
-/// One side of a contact: its body as the step starts, as the contact solver sees it.
-struct ContactSide {
+/// One side of a contact: its body as the step starts, as the contact solver sees it. 32 bytes, aligned: the
+/// preparation reads an awake body's (PrepareBodies writes one per solver index) in one cache line.
+struct alignas(32) ContactSide {
     Vec2 center;
     Vec2 v;
     float w = 0.0f;
     float invMass = 0.0f, invI = 0.0f;
     bool inAwakeSet = false; ///< has a solver index this step; otherwise it is immovable here (static, asleep)
 };
+static_assert(sizeof(ContactSide) == 32, "one awake body's side: half a cache line");
 
 /// The allowed overlap (m): contacts push only past it, so that a resting contact keeps its manifold points.
 inline constexpr float contactSlop = linearSlop;
