@@ -23,7 +23,7 @@ enum BodyStateFlags : uint32_t {
 /// The hot state of one awake body during a step. Positions are not kept here: dp and dq are the motion of the
 /// centre of mass since the start of the step, so that constraints measure their current error from the base
 /// geometry computed once in Prepare (anchors relative to the centres of mass), without rebuilding transforms.
-struct BodyState {
+struct alignas(32) BodyState {
     Vec2 v;             ///< linear velocity of the centre of mass (m/s)
     float w = 0.0f;     ///< angular velocity (rad/s)
     uint32_t flags = 0; ///< BodyStateFlags

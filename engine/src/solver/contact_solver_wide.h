@@ -27,7 +27,7 @@ struct WidePoint {
 
 /// W contact constraints, one per lane. indexA/indexB -1: no state (static body, or an empty lane).
 template <typename W>
-struct WideContact {
+struct alignas(64) WideContact {
     int32_t indexA[W::width];
     int32_t indexB[W::width];
     W invMassA, invIA, invMassB, invIB;
