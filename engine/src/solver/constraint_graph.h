@@ -5,7 +5,7 @@
 // free bit, so they fit the gaps the others leave); what fits no colour goes to the overflow, solved scalar.
 //
 // The colours are assigned each step from the awake contacts, newest first, which keeps them deterministic;
-// the assignment costs a few bit tests per contact.
+// the assignment costs a load and a bit scan per body of a contact.
 #pragma once
 
 #include <cstdint>
@@ -30,15 +30,9 @@ class ConstraintGraph {
     const std::vector<int32_t>& Overflow() const { return m_overflow; }
 
   private:
-    bool IsSet(int32_t colour, int32_t index) const {
-        return (m_bits[static_cast<std::size_t>(colour * m_words + (index >> 6))] >> (index & 63)) & 1u;
-    }
-    void Set(int32_t colour, int32_t index) {
-        m_bits[static_cast<std::size_t>(colour * m_words + (index >> 6))] |= uint64_t(1) << (index & 63);
-    }
-
-    int32_t m_words = 0;
-    std::vector<uint64_t> m_bits; // colorCount rows of m_words words
+    // Per solver index, the colours that already hold the body (bit c for colour c): a contact's free colours are
+    // one OR and one bit scan away.
+    std::vector<uint32_t> m_bodyColours;
     std::vector<int32_t> m_colours[colorCount];
     std::vector<int32_t> m_overflow;
 };
