@@ -118,7 +118,7 @@ TEST(Contact, ContactGoesWhenFatAABBsPart) {
     a->SetLinearVelocity(Vec2(-3.0f, 0.0f));
     b->SetLinearVelocity(Vec2(3.0f, 0.0f));
     scenes::StepWorld(&world, 5);
-    EXPECT_EQ(world.GetContactCount(), 1); // still overlapping fat AABBs, but no longer touching
+    ASSERT_EQ(world.GetContactCount(), 1); // still overlapping fat AABBs, but no longer touching
     EXPECT_FALSE(world.GetContactList()->IsTouching());
     scenes::StepWorld(&world, 60);
     EXPECT_EQ(world.GetContactCount(), 0);
