@@ -141,8 +141,9 @@ class Contact {
     /// listener (if any) of Begin/End/PreSolve; oldManifold is the one UpdateManifold gave (for PreSolve).
     void ReportUpdate(ContactListener* listener, const Manifold& oldManifold);
 
-    // The fields in four 64-byte cache lines first (a contact's block is line-aligned: BlockAllocator's chunks
-    // are, and its 384-byte size class is six lines), each read or written whole by the passes over contacts:
+    // The fields in four 64-byte cache lines first (with 64-bit pointers; a contact's block is line-aligned:
+    // BlockAllocator's chunks are, and its 384-byte size class is six lines), each read or written whole by the
+    // passes over contacts:
     // line 0, what the narrow phase reads of every contact: the flags, the bodies (the fixtures' own, kept here for
     // fewer pointer hops), the proxies' pair key and the shapes with their radii.
     uint32_t m_flags = 0;

@@ -19,8 +19,10 @@
 
 namespace tumble {
 
-// The line layout contact.h describes: each pass over the contacts reads whole lines of a line-aligned block.
-static_assert(sizeof(Contact) > 320 && sizeof(Contact) <= 384, "a contact is a 384-byte block, six cache lines");
+// The line layout contact.h describes, on 64-bit targets (32-bit pointers, as in WebAssembly, make it smaller): each
+// pass over the contacts reads whole lines of a line-aligned block.
+static_assert(sizeof(void*) != 8 || (sizeof(Contact) > 320 && sizeof(Contact) <= 384),
+              "a contact is a 384-byte block, six cache lines");
 static_assert(384 % BlockAllocator::chunkAlignment == 0, "so a contact's block starts a line");
 
 namespace {
