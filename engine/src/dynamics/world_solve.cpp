@@ -358,16 +358,13 @@ void WorldSolver::PrefetchContact(const World* world, std::size_t k) {
     const WorldScratch& s = *world->m_scratch;
     const Contact* contact = s.contacts[k];
     // The two lines the preparation reads (contact.h): the solver manifold, the world manifold and the material.
-    PrefetchBytes(&contact->m_solverManifold, sizeof(Manifold) + sizeof(WorldManifold) + 4 * sizeof(float));
+    PrefetchBytes(&contact->m_solverManifold, reinterpret_cast<const char*>(&contact->m_tangentSpeed + 1) -
+                                                  reinterpret_cast<const char*>(&contact->m_solverManifold));
+    // Each awake body's side; the line with the body pointers only for a body without one.
     const ContactEnds ends = s.contactEnds[k];
-    if (ends.indexA >= 0)
-        __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexA)]);
-    else
-        __builtin_prefetch(contact);
-    if (ends.indexB >= 0)
-        __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexB)]);
-    else
-        __builtin_prefetch(contact);
+    if (ends.indexA >= 0) __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexA)]);
+    if (ends.indexB >= 0) __builtin_prefetch(&s.contactSides[static_cast<std::size_t>(ends.indexB)]);
+    if (ends.indexA < 0 || ends.indexB < 0) __builtin_prefetch(contact);
 }
 
 namespace {
@@ -414,18 +411,14 @@ ContactImpulses ImpulsesOfContact(const WorldScratch& s, const std::vector<WideC
     return WideContactSolver<W>::ReadLane(wide[static_cast<std::size_t>(place / width)], place % width);
 }
 
-} // namespace
-
-namespace {
-
-/// The lines ImpulsesOfContact reads of contact k's lane: each point's four impulses.
+/// What ImpulsesOfContact reads of contact k's lane, asked for: each point's impulses (the overflow's are few).
 template <typename W>
-void PrefetchImpulses(const WorldScratch& s, const std::vector<WideContact<W>>& wide, std::size_t k) {
+void PrefetchImpulsesOfContact(const WorldScratch& s, const std::vector<WideContact<W>>& wide, std::size_t k) {
     const int32_t place = s.lanes[k];
     if (place < 0) return;
-    const WideContact<W>& constraint = wide[static_cast<std::size_t>(place / W::width)];
-    for (const WidePoint<W>& point : constraint.points)
-        PrefetchBytes(&point.normalImpulse, 4 * sizeof(W));
+    for (const WidePoint<W>& point : wide[static_cast<std::size_t>(place / W::width)].points)
+        PrefetchBytes(&point.normalImpulse, reinterpret_cast<const char*>(&point.totalTangentImpulse + 1) -
+                                                reinterpret_cast<const char*>(&point.normalImpulse));
 }
 
 } // namespace
@@ -434,6 +427,14 @@ ContactImpulses WorldSolver::ImpulsesOfContact(const World* world, std::size_t k
     const WorldScratch& s = *world->m_scratch;
     return world->m_portableLanes ? tumble::ImpulsesOfContact(s, s.widePortable, k)
                                   : tumble::ImpulsesOfContact(s, s.wide, k);
+}
+
+void WorldSolver::PrefetchImpulsesOfContact(const World* world, std::size_t k) {
+    const WorldScratch& s = *world->m_scratch;
+    if (world->m_portableLanes)
+        tumble::PrefetchImpulsesOfContact(s, s.widePortable, k);
+    else
+        tumble::PrefetchImpulsesOfContact(s, s.wide, k);
 }
 
 void WorldSolver::PrepareContacts(World* world, const StepContext& context, int32_t begin, int32_t end) {
@@ -604,12 +605,7 @@ void WorldSolver::StoreImpulses(World* world, int32_t begin, int32_t end) {
         const std::size_t i = static_cast<std::size_t>(n);
         if (n + 8 < end) PrefetchBytes(s.contacts[i + 8], sizeof(Contact));
         // The lanes are in colour order, not the contacts': their impulses are asked for well ahead.
-        if (n + 16 < end) {
-            if (world->m_portableLanes)
-                PrefetchImpulses(s, s.widePortable, i + 16);
-            else
-                PrefetchImpulses(s, s.wide, i + 16);
-        }
+        if (n + 16 < end) PrefetchImpulsesOfContact(world, i + 16);
         Contact* contact = s.contacts[i];
         contact->m_flags &= ~Contact::e_islandFlag; // here rather than in a pass of its own: one visit per contact
         Manifold& manifold = contact->m_solverManifold;

@@ -72,6 +72,8 @@ struct WorldSolver {
     static void PrefetchContact(const World* world, std::size_t k);
     /// Contact k's impulses after the solve, from its lane or its overflow place.
     static ContactImpulses ImpulsesOfContact(const World* world, std::size_t k);
+    /// Asks memory for what ImpulsesOfContact will read.
+    static void PrefetchImpulsesOfContact(const World* world, std::size_t k);
     static void PrepareConstraints(World* world, StepContext* context);
     static void IntegrateVelocities(StepContext* context, int32_t begin, int32_t end);
     static void IntegratePositions(StepContext* context, int32_t begin, int32_t end);
